@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(urosim LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+find_package(MPI REQUIRED COMPONENTS C CXX)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(GTest REQUIRED)
+set(HDF5_PREFER_PARALLEL TRUE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+if(NOT HDF5_IS_PARALLEL)
+  message(WARNING "HDF5 found is not parallel: ${HDF5_C_LIBRARIES}")
+endif()
+
+# Debian's libhypre-dev ships no CMake or pkg-config file: find it by path.
+find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre REQUIRED)
+find_library(HYPRE_LIBRARY NAMES HYPRE REQUIRED)
+add_library(urosim::hypre INTERFACE IMPORTED)
+target_include_directories(urosim::hypre INTERFACE ${HYPRE_INCLUDE_DIR})
+target_link_libraries(urosim::hypre INTERFACE ${HYPRE_LIBRARY} MPI::MPI_CXX)
+
+add_library(urosim_warnings INTERFACE)
+target_compile_options(urosim_warnings INTERFACE -Wall -Wextra)
+
+add_subdirectory(common)
+add_subdirectory(coupler)
+add_subdirectory(solid)
+add_subdirectory(fluid)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,1 @@
+# The coupler library arrives with the coupled co-simulation (issue 6).

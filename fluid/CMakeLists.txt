@@ -1,0 +1,1 @@
+# The fluid executable arrives with the fluid solver (issue 4).

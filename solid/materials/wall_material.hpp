@@ -1,0 +1,42 @@
+#pragma once
+/// The wall material of Eq 2.45 with a constant or a tabulated secant shear modulus (thesis 3.3.2).
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+namespace urosim::solid {
+
+/// Secant shear modulus against equivalent strain (Eq 3.24), read from CSV: '#' comment lines, an
+/// optional header line, then "equivalent_strain, shear_modulus_Ba" rows, strains strictly
+/// increasing from >= 0. Linear interpolation; outside the table the end value is used (clamped).
+class ShearModulusTable {
+ public:
+  ShearModulusTable(std::vector<double> strains, std::vector<double> moduli);
+  /// @throws InputError naming the file and line: missing file, non-numeric cell, strains not
+  /// strictly increasing, a modulus <= 0, fewer than 2 rows.
+  static ShearModulusTable from_csv(const std::filesystem::path& file);
+
+  /// G(eps) with linear interpolation; sets `clamped` when eps lies outside the table.
+  double operator()(double eps, bool& clamped) const;
+  double max_modulus() const;
+  double min_modulus() const;
+  const std::vector<double>& strains() const { return eps_; }
+  const std::vector<double>& moduli() const { return g_; }
+
+ private:
+  std::vector<double> eps_, g_;
+};
+
+/// Material constants. E = 2 G (1 + nu) with nu fixed; a table, when present, replaces G.
+struct WallMaterial {
+  double shear_modulus = 0;  ///< G (Ba) of the linear law; ignored when `table` is set
+  double poisson = 0.35;     ///< nu
+  double density = 1.0;      ///< g/cm^3
+  double damping = 0.0;      ///< mu_bar of Eq 2.45 (P = g/(cm s))
+  std::optional<ShearModulusTable> table;
+
+  /// Largest shear modulus the law can use (the table's maximum): the stable time step uses it.
+  double max_shear_modulus() const { return table ? table->max_modulus() : shear_modulus; }
+};
+
+}  // namespace urosim::solid

@@ -1,0 +1,98 @@
+#pragma once
+/// Per-tetrahedron point kernels of the explicit solid (thesis 2.3.2): pure functions of one
+/// element's nodes, called by the one element loop in internal_forces.cpp (STYLE rule 5).
+#include <Eigen/Dense>
+#include <array>
+#include <cmath>
+
+namespace urosim::solid {
+
+using Mat3 = Eigen::Matrix3d;
+using Vec3 = Eigen::Vector3d;
+
+/// What an element keeps from its reference configuration.
+struct TetReference {
+  Mat3 dm_inv;    ///< inverse of the reference edge matrix [X1-X0, X2-X0, X3-X0]
+  double volume;  ///< reference volume (cm^3)
+};
+
+/// Edge matrix [x1-x0, x2-x0, x3-x0] of four points (3 doubles each).
+inline Mat3 edge_matrix(const std::array<const double*, 4>& p) {
+  Mat3 d;
+  for (int a = 0; a < 3; ++a)
+    for (int c = 0; c < 3; ++c) d(c, a) = p[a + 1][c] - p[0][c];
+  return d;
+}
+
+inline TetReference make_reference(const std::array<const double*, 4>& X) {
+  const Mat3 dm = edge_matrix(X);
+  return {dm.inverse(), dm.determinant() / 6.0};
+}
+
+/// Equivalent (von Mises) strain of Eq 3.24 from the Green-Lagrange strain of Eq 3.25
+/// (errata.md: the thesis leaves the strain tensor open). Uniaxial stress gives the axial strain.
+inline double equivalent_strain(const Mat3& F, double nu) {
+  const Mat3 e = 0.5 * (F.transpose() * F - Mat3::Identity());
+  const double d12 = e(0, 0) - e(1, 1), d23 = e(1, 1) - e(2, 2), d13 = e(0, 0) - e(2, 2);
+  const double shear = e(0, 1) * e(0, 1) + e(1, 2) * e(1, 2) + e(2, 0) * e(2, 0);
+  return std::sqrt(0.5 * (d12 * d12 + d23 * d23 + d13 * d13 + 6.0 * shear)) / (1.0 + nu);
+}
+
+/// Cauchy stress of the modified Hooke law, Eq 2.45, with the volumetric coefficient E/(1 - 2 nu)
+/// (errata.md: the printed 1 + 2 nu breaks small-strain consistency). E = 2 G (1 + nu).
+/// @param D  rate of deformation sym(Fdot F^-1) (1/s); mu_bar the damping viscosity (P)
+inline Mat3 cauchy_stress(const Mat3& F, const Mat3& D, double G, double nu, double mu_bar) {
+  const double J = F.determinant();
+  const double j23 = std::cbrt(std::abs(J) * std::abs(J));  // |det F|^(2/3)
+  const double inv_j23 = 1.0 / j23;
+  const Mat3 Ed = 0.5 * (F * F.transpose() * inv_j23 - Mat3::Identity());
+  const double es = 0.5 * (j23 - 1.0);
+  const double two_g = 2.0 * G;                              // E / (1 + nu)
+  const double three_k = two_g * (1.0 + nu) / (1.0 - 2.0 * nu);  // E / (1 - 2 nu)
+  Mat3 T = two_g * Ed + 2.0 * mu_bar * D;
+  T.diagonal().array() += three_k * es;
+  return inv_j23 * T;
+}
+
+/// Everything the element loop needs from one tetrahedron in one step.
+struct TetResponse {
+  std::array<Vec3, 4> force;  ///< internal force on each node (dyn), -V0 P grad N
+  double eps_eq;              ///< Eq 3.24
+  double J;                   ///< det F; <= 0 means the element has inverted
+  Mat3 cauchy;                ///< Ba
+};
+
+/// The internal nodal forces of one element (Eq 2.46: one third of each face traction per node,
+/// which for a linear tetrahedron equals -v T grad N_a). `modulus(eps_eq)` returns G.
+template <typename ModulusFn>
+inline TetResponse tet_response(const std::array<const double*, 4>& x,
+                                const std::array<const double*, 4>& v, const TetReference& ref,
+                                double nu, double mu_bar, ModulusFn&& modulus) {
+  TetResponse r;
+  const Mat3 F = edge_matrix(x) * ref.dm_inv;
+  const Mat3 Finv = F.inverse();
+  r.J = F.determinant();
+  r.eps_eq = equivalent_strain(F, nu);
+  Mat3 D = Mat3::Zero();
+  if (mu_bar != 0.0) {
+    const Mat3 L = edge_matrix(v) * ref.dm_inv * Finv;
+    D = 0.5 * (L + L.transpose());
+  }
+  r.cauchy = cauchy_stress(F, D, modulus(r.eps_eq), nu, mu_bar);
+  // First Piola P = J T F^-T; nodal forces [f1 f2 f3] = -V0 P Dm^-T, f0 = -(f1 + f2 + f3).
+  const Mat3 f = -ref.volume * r.J * r.cauchy * Finv.transpose() * ref.dm_inv.transpose();
+  r.force[1] = f.col(0);
+  r.force[2] = f.col(1);
+  r.force[3] = f.col(2);
+  r.force[0] = -(r.force[1] + r.force[2] + r.force[3]);
+  return r;
+}
+
+/// von Mises equivalent stress of a Cauchy stress.
+inline double von_mises(const Mat3& s) {
+  const double a = s(0, 0) - s(1, 1), b = s(1, 1) - s(2, 2), c = s(2, 2) - s(0, 0);
+  return std::sqrt(0.5 * (a * a + b * b + c * c) +
+                   3.0 * (s(0, 1) * s(0, 1) + s(1, 2) * s(1, 2) + s(2, 0) * s(2, 0)));
+}
+
+}  // namespace urosim::solid

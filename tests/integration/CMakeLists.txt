@@ -1,0 +1,1 @@
+# Integration tests run the executables on real scenes (see each test's header).
