@@ -10,3 +10,10 @@ target_compile_definitions(urosim_unit_tests PRIVATE
 gtest_discover_tests(urosim_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 add_subdirectory(integration)
+
+# Test-support tools (independent reference solutions, calibration).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/support/calibrate_ureter_fung.cpp)
+  add_executable(calibrate_ureter_fung support/calibrate_ureter_fung.cpp)
+  target_include_directories(calibrate_ureter_fung PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(calibrate_ureter_fung PRIVATE urosim_solid_lib)
+endif()
