@@ -1,1 +1,240 @@
-int main() { return 0; }
+/// urosim solid: the explicit finite-element wall (thesis 2.3), alone or as one side of the
+/// coupled run.
+///
+/// Sample runs:
+///   ./run configs/thick_tube_linear.yaml
+///   ./run configs/thick_tube_linear.yaml --set solid.effects.0.fixed_nodes.components=xy
+///   build/solid/solid configs/single_element_uniaxial.yaml --out out/uniaxial
+#include <omp.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "common/error.hpp"
+#include "common/field_writer.hpp"
+#include "common/log.hpp"
+#include "common/scene.hpp"
+#include "common/summary.hpp"
+#include "solid/effects/registry.hpp"
+#include "solid/solid_setup.hpp"
+#include "solid/wall_diagnostics.hpp"
+
+namespace fs = std::filesystem;
+using namespace urosim;
+using namespace urosim::solid;
+
+namespace {
+
+struct Args {
+  fs::path scene;
+  std::optional<fs::path> out;
+  std::vector<std::string> overrides;
+};
+
+Args parse_args(int argc, char** argv) {
+  Args a;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if ((arg == "--out" || arg == "--set") && i + 1 < argc) {
+      if (arg == "--out") a.out = argv[++i];
+      else a.overrides.emplace_back(argv[++i]);
+    } else if (arg.rfind("--set=", 0) == 0) {
+      a.overrides.push_back(arg.substr(6));
+    } else if (arg.rfind("--", 0) != 0 && a.scene.empty()) {
+      a.scene = arg;
+    } else {
+      throw InputError(cat("solid: unknown argument '", arg,
+                           "'; usage: solid SCENE.yaml [--out DIR] [--set key.path=value]..."));
+    }
+  }
+  UROSIM_CHECK(!a.scene.empty(), "solid: no scene given; usage: solid SCENE.yaml [--out DIR] ...");
+  return a;
+}
+
+/// The out dir: --out, else output.dir, else out/<scene file stem>.
+fs::path out_dir(const Args& args, const Scene* scene) {
+  if (args.out) return *args.out;
+  if (scene && scene->root().raw()["output"] && scene->root().raw()["output"]["dir"])
+    return scene->root().raw()["output"]["dir"].as<std::string>();
+  return fs::path("out") / args.scene.stem();
+}
+
+std::vector<std::unique_ptr<SolidEffect>> make_effects(const Node& solid, const SolidModel& model) {
+  std::vector<std::unique_ptr<SolidEffect>> effects;
+  for (const Node& item : solid.list("effects")) {
+    auto [name, node] = item.single_entry();
+    effects.push_back(make_solid_effect(name, node, model));
+  }
+  return effects;
+}
+
+void write_fields(TetFieldWriter& writer, const SolidSolver& solver) {
+  const WallFields f = wall_fields(solver);
+  writer.write(solver.state().time, solver.state().x, {{"displacement", 3, f.displacement}},
+               {{"von_mises", 1, f.von_mises},
+                {"equivalent_strain", 1, f.equivalent_strain},
+                {"shear_modulus", 1, f.shear_modulus}});
+}
+
+int run(const Args& args, Summary& summary, fs::path& out) {
+  const double t_start = wall_now();
+  // 1. The scene, with overrides, checked key by key.
+  const Scene scene = Scene::load(args.scene, args.overrides);
+  out = out_dir(args, &scene);
+  summary = Summary(scene.name());
+  const Node root = scene.root();
+  root.has("scene");
+  root.has("output");
+  root.has("diagnostics");
+  root.has("coupling");
+  root.has("fluid");
+
+  // 2. Mesh, material, time and solve settings; every element checked for inversion.
+  SolidSetup setup = read_solid_setup(scene, root);
+  root.done();
+  omp_set_num_threads(setup.threads);
+  fs::create_directories(out);
+  {
+    std::ofstream echo(out / "scene.yaml");
+    echo << scene.dump() << "\n";
+  }
+
+  // 3. The discrete wall and the effects the scene names (and no others).
+  const SolidModel model(std::move(setup.mesh), std::move(setup.material));
+  auto effects = make_effects(root.child("solid"), model);
+
+  // 4. The stable time step (errata: P-wave speed, smallest altitude, damping included).
+  const double c_mass = setup.quasi_static ? 0.0 : setup.mass_damping;
+  const double limit = model.stable_time_step(c_mass);
+  const double dt = setup.dt.value_or(setup.safety * limit);
+  UROSIM_CHECK(dt <= limit, "time.solid_dt: ", dt, " s is above the stable limit ", limit,
+               " s of this mesh and material (smallest altitude ", model.min_altitude(),
+               " cm); use solid_dt <= ", limit, " s or auto");
+  summary.set("time_step", "solid_dt", dt);
+  summary.set("time_step", "stable_limit", limit);
+  summary.set("resolution", "solid_elements", static_cast<long>(model.num_tets()));
+  summary.set("resolution", "solid_nodes", static_cast<long>(model.num_nodes()));
+  summary.set("mesh", "source", setup.mesh_source);
+  summary.set("mesh", "min_altitude_cm", setup.quality.min_altitude);
+  summary.set("mesh", "min_dihedral_deg", setup.quality.min_dihedral_deg);
+  summary.set("mesh", "max_aspect_ratio", setup.quality.max_aspect_ratio);
+  summary.set("mesh", "volume_cm3", setup.quality.total_volume);
+  log_info("solid: ", model.num_tets(), " tets, ", model.num_nodes(), " nodes, dt ", dt,
+           " s (limit ", limit, " s), ", setup.threads, " thread(s)");
+
+  SolidSolver solver(model, std::move(effects), dt);
+  solver.set_mass_damping(c_mass);
+
+  // 5. Output: fields (HDF5 + XDMF) and the time series (CSV).
+  std::vector<int> tets;
+  for (const auto& t : model.mesh().tets) tets.insert(tets.end(), t.begin(), t.end());
+  TetFieldWriter fields(out, "fields", model.num_nodes(), tets);
+  CsvWriter series(out / "series.csv",
+                   {"time_s", "kinetic_energy", "external_work", "damping_work",
+                    "residual_ratio", "outer_radial_displacement_mid"});
+  write_fields(fields, solver);
+  double next_fields = setup.fields_every, next_series = 0;
+  const auto record = [&](const SolidSolver& s) {
+    const double t = s.state().time;
+    const bool due = setup.series_every > 0 ? t >= next_series - 1e-12 * dt
+                                            : s.state().step % 100 == 0;
+    if (due) {
+      const Balance& b = s.balance();
+      series.row({t, b.kinetic_energy, s.state().external_work, s.state().damping_work,
+                  b.external > 0 ? b.residual / b.external : b.residual,
+                  outer_radial_displacement_mid(model.mesh(), s.state().x).mean});
+      next_series += setup.series_every;
+    }
+    if (setup.fields_every > 0 && t >= next_fields - 1e-12 * dt) {
+      write_fields(fields, s);
+      next_fields += setup.fields_every;
+    }
+  };
+
+  // 6. March: dynamic relaxation to equilibrium, or the dynamic run to time.end.
+  if (setup.quasi_static) {
+    if (setup.end_time > 0)
+      setup.relaxation.max_steps =
+          std::min(setup.relaxation.max_steps, static_cast<long>(std::ceil(setup.end_time / dt)));
+    Progress progress(static_cast<double>(setup.relaxation.max_steps), "relaxation step");
+    const RelaxationResult r = relax(solver, setup.relaxation, [&](const SolidSolver& s) {
+      record(s);
+      progress.update(static_cast<double>(s.state().step), s.state().step);
+    });
+    progress.finish(static_cast<double>(solver.state().step), solver.state().step);
+    summary.set("solve", "mode", std::string("quasi_static"));
+    summary.set("solve", "converged", r.converged);
+    summary.set("solve", "steps", r.steps);
+    summary.set("solve", "residual_ratio", r.residual_ratio);
+    summary.set("solve", "lowest_mode_rad_per_s", r.omega);
+    if (!r.converged)
+      throw RunError(cat("solid: dynamic relaxation did not converge in ", r.steps,
+                         " steps (out-of-balance ", r.residual_ratio,
+                         " of the external force); raise solid.solve.max_steps"));
+  } else {
+    const long steps = static_cast<long>(std::ceil(setup.end_time / dt - 1e-9));
+    Progress progress(setup.end_time, "t");
+    for (long k = 0; k < steps; ++k) {
+      solver.step();
+      record(solver);
+      progress.update(solver.state().time, solver.state().step);
+    }
+    progress.finish(solver.state().time, solver.state().step);
+    summary.set("solve", "mode", std::string("dynamic"));
+  }
+  write_fields(fields, solver);
+
+  // 7. Results, effect shares, cost.
+  for (const auto& [key, value] : wall_results(solver)) summary.result(key, value);
+  const double wall = wall_now() - t_start;
+  summary.set("steps", "solid", solver.state().step);
+  for (const auto& e : solver.effects())
+    summary.set("effects", e->label(), solver.timers().total(e->label()) / wall);
+  summary.set("material", "model", setup.material_model);
+  summary.set("material", "table_clamped_element_steps", solver.clamped_element_steps());
+  summary.set("cost", "internal_forces_s", solver.timers().total("internal_forces"));
+  summary.set("cost", "ns_per_element_step",
+              1e9 * solver.timers().total("internal_forces") /
+                  std::max(1.0, static_cast<double>(solver.state().step) * model.num_tets()));
+  summary.set("files", "fields", std::string("fields.xdmf"));
+  summary.set("files", "series", std::string("series.csv"));
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  set_log_prefix("[solid] ");
+  Summary summary("unknown");
+  fs::path out;
+  const double t0 = wall_now();
+  int status = 0;
+  Args args;
+  try {
+    args = parse_args(argc, argv);
+    out = out_dir(args, nullptr);
+    status = run(args, summary, out);
+    summary.set_ok();
+  } catch (const InputError& e) {
+    summary.set_failed(e.what());
+    status = 2;
+  } catch (const RunError& e) {
+    summary.set_failed(e.what());
+    status = 3;
+  } catch (const std::exception& e) {
+    summary.set_failed(e.what());
+    status = 1;
+  }
+  summary.set_wall_seconds(wall_now() - t0);
+  summary.set("peak_memory_mb", "solid", peak_memory_mb());
+  if (status != 0) std::fprintf(stderr, "solid: error: %s\n", summary.yaml()["error"].as<std::string>().c_str());
+  if (!out.empty()) {
+    std::error_code ec;
+    fs::create_directories(out, ec);
+    summary.write(out / "summary.yaml");
+  }
+  return status;
+}

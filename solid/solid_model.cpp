@@ -1,0 +1,144 @@
+#include "solid/solid_model.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "common/error.hpp"
+
+namespace urosim::solid {
+
+namespace {
+std::array<const double*, 4> corners(std::span<const double> x, const std::array<int, 4>& t) {
+  return {&x[3 * t[0]], &x[3 * t[1]], &x[3 * t[2]], &x[3 * t[3]]};
+}
+
+double tet_min_altitude(const std::array<const double*, 4>& p, double volume) {
+  double best = std::numeric_limits<double>::max();
+  for (int a = 0; a < 4; ++a) {
+    const Vec3 q0(p[(a + 1) % 4]), q1(p[(a + 2) % 4]), q2(p[(a + 3) % 4]);
+    const double area = 0.5 * (q1 - q0).cross(q2 - q0).norm();
+    best = std::min(best, 3.0 * std::abs(volume) / area);
+  }
+  return best;
+}
+}  // namespace
+
+SolidModel::SolidModel(TetMesh mesh, WallMaterial material)
+    : mesh_(std::move(mesh)), material_(std::move(material)) {
+  const int ne = num_tets(), nn = num_nodes();
+  ref_.resize(ne);
+  mass_.assign(nn, 0.0);
+  min_altitude_ = std::numeric_limits<double>::max();
+  std::vector<int> count(nn + 1, 0);
+  for (int e = 0; e < ne; ++e) {
+    const auto& t = mesh_.tets[e];
+    const auto p = corners(mesh_.x, t);
+    ref_[e] = make_reference(p);
+    min_altitude_ = std::min(min_altitude_, tet_min_altitude(p, ref_[e].volume));
+    for (int a = 0; a < 4; ++a) {
+      mass_[t[a]] += 0.25 * material_.density * ref_[e].volume;
+      ++count[t[a] + 1];
+    }
+  }
+  for (int i = 0; i < nn; ++i) count[i + 1] += count[i];
+  node_slot_start_ = count;
+  node_slots_.resize(4 * static_cast<std::size_t>(ne));
+  std::vector<int> fill(count.begin(), count.end() - 1);
+  for (int e = 0; e < ne; ++e)  // ascending e: the summation order is fixed by the mesh alone
+    for (int a = 0; a < 4; ++a) node_slots_[fill[mesh_.tets[e][a]]++] = 4 * e + a;
+  element_force_.assign(12 * static_cast<std::size_t>(ne), 0.0);
+}
+
+template <bool kTable, bool kDamped>
+void SolidModel::element_loop(std::span<const double> x, std::span<const double> v,
+                              ElementStats& stats) const {
+  const int ne = num_tets();
+  const double nu = material_.poisson, mu = kDamped ? material_.damping : 0.0;
+  const double g_const = material_.shear_modulus;
+  const ShearModulusTable* table = kTable ? &*material_.table : nullptr;
+  long clamped = 0;
+#pragma omp parallel for schedule(static) reduction(+ : clamped)
+  for (int e = 0; e < ne; ++e) {
+    const auto& t = mesh_.tets[e];
+    double g_used = g_const;
+    bool out_of_table = false;
+    const auto r = tet_response(corners(x, t), corners(v, t), ref_[e], nu, mu, [&](double eps) {
+      if constexpr (kTable) g_used = (*table)(eps, out_of_table);
+      return g_used;
+    });
+    clamped += out_of_table ? 1 : 0;
+    double* fe = &element_force_[12 * static_cast<std::size_t>(e)];
+    for (int a = 0; a < 4; ++a)
+      for (int c = 0; c < 3; ++c) fe[3 * a + c] = r.force[a][c];
+    stats.eps_eq[e] = r.eps_eq;
+    stats.shear_modulus[e] = g_used;
+    if (r.J <= 0.0) {
+#pragma omp critical(urosim_min_j)
+      if (r.J < stats.min_J) {
+        stats.min_J = r.J;
+        stats.min_J_element = e;
+      }
+    }
+  }
+  stats.clamped = clamped;
+}
+
+void SolidModel::internal_forces(std::span<const double> x, std::span<const double> v,
+                                 std::span<double> f, ElementStats& stats) const {
+  const int ne = num_tets(), nn = num_nodes();
+  stats.eps_eq.resize(ne);
+  stats.shear_modulus.resize(ne);
+  stats.min_J = 1;
+  stats.min_J_element = -1;
+  const bool table = material_.table.has_value(), damped = material_.damping != 0.0;
+  if (table && damped) element_loop<true, true>(x, v, stats);
+  else if (table) element_loop<true, false>(x, v, stats);
+  else if (damped) element_loop<false, true>(x, v, stats);
+  else element_loop<false, false>(x, v, stats);
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < nn; ++i) {
+    double s[3] = {0, 0, 0};
+    for (int k = node_slot_start_[i]; k < node_slot_start_[i + 1]; ++k) {
+      const double* fe = &element_force_[3 * static_cast<std::size_t>(node_slots_[k])];
+      s[0] += fe[0];
+      s[1] += fe[1];
+      s[2] += fe[2];
+    }
+    f[3 * i] = s[0];
+    f[3 * i + 1] = s[1];
+    f[3 * i + 2] = s[2];
+  }
+}
+
+std::vector<double> SolidModel::element_stress(std::span<const double> x,
+                                               std::span<const double> v) const {
+  std::vector<double> out(9 * static_cast<std::size_t>(num_tets()));
+  const double nu = material_.poisson, mu = material_.damping;
+#pragma omp parallel for schedule(static)
+  for (int e = 0; e < num_tets(); ++e) {
+    const auto& t = mesh_.tets[e];
+    const auto r = tet_response(corners(x, t), corners(v, t), ref_[e], nu, mu, [&](double eps) {
+      bool clamped = false;
+      return material_.table ? (*material_.table)(eps, clamped) : material_.shear_modulus;
+    });
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) out[9 * static_cast<std::size_t>(e) + 3 * i + j] = r.cauchy(i, j);
+  }
+  return out;
+}
+
+double SolidModel::stable_time_step(double mass_damping) const {
+  const double G = material_.max_shear_modulus(), nu = material_.poisson;
+  const double lambda = 2.0 * G * nu / (1.0 - 2.0 * nu);
+  const double modulus = lambda + 2.0 * G;  // P-wave modulus
+  const double cp = std::sqrt(modulus / material_.density);
+  const double omega_max = 2.0 * cp / min_altitude_;
+  // Eq 2.45's 2 mu D gives the P wave a viscosity 2 mu, i.e. a damping ratio mu omega / modulus.
+  const double xi = material_.damping * omega_max / modulus + 0.5 * mass_damping / omega_max;
+  return 2.0 / omega_max * (std::sqrt(1.0 + xi * xi) - xi);
+}
+
+}  // namespace urosim::solid

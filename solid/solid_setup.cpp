@@ -1,0 +1,120 @@
+#include "solid/solid_setup.hpp"
+
+#include <omp.h>
+
+#include "common/error.hpp"
+
+namespace urosim::solid {
+
+namespace {
+
+std::filesystem::path beside(const Scene& scene, const std::string& file) {
+  const std::filesystem::path p(file);
+  return p.is_absolute() ? p : scene.file().parent_path() / p;
+}
+
+void read_mesh(const Scene& scene, const Node& m, SolidSetup& s) {
+  if (m.has("file")) {
+    const auto file = beside(scene, m.text("file"));
+    UROSIM_CHECK(!m.has("generate"), m.path(), ": give either 'file' or 'generate', not both");
+    m.done();
+    UROSIM_CHECK(std::filesystem::exists(file), m.path_of("file"), ": mesh file '", file.string(),
+                 "' not found");
+    s.mesh = read_gmsh(file);
+    s.mesh_source = file.string();
+    return;
+  }
+  const std::string kind = m.choice("generate", {"tube"});
+  TubeSpec t;
+  t.inner_radius = m.quantity("inner_radius", Dim::length, t.inner_radius);
+  t.outer_radius = m.quantity("outer_radius", Dim::length, t.outer_radius);
+  t.length = m.quantity("length", Dim::length, t.length);
+  t.around = static_cast<int>(m.integer("around", t.around));
+  t.through = static_cast<int>(m.integer("through", t.through));
+  t.along = static_cast<int>(m.integer("along", t.along));
+  m.done();
+  UROSIM_CHECK(t.inner_radius > 0 && t.outer_radius > t.inner_radius, m.path(),
+               ": need 0 < inner_radius < outer_radius (got ", t.inner_radius, " and ",
+               t.outer_radius, " cm)");
+  UROSIM_CHECK(t.length > 0, m.path_of("length"), ": must be > 0");
+  UROSIM_CHECK(t.around >= 3 && t.through >= 1 && t.along >= 1, m.path(),
+               ": need around >= 3, through >= 1, along >= 1");
+  s.mesh = generate_tube(t);
+  s.mesh_source = "generated " + kind;
+}
+
+void read_material(const Scene& scene, const Node& m, SolidSetup& s) {
+  s.material_model = m.choice("model", {"linear", "equivalent_strain_table"});
+  WallMaterial& w = s.material;
+  w.poisson = m.quantity("poisson", Dim::none);
+  UROSIM_CHECK(w.poisson > -1 && w.poisson < 0.5, m.path_of("poisson"), ": ", w.poisson,
+               " is outside (-1, 0.5)");
+  w.density = m.quantity("density", Dim::density);
+  UROSIM_CHECK(w.density > 0, m.path_of("density"), ": must be > 0");
+  // The thesis gives no wall damping (L.925, L.955): scenes state it (errata.md).
+  w.damping = m.quantity("damping", Dim::viscosity);
+  UROSIM_CHECK(w.damping >= 0, m.path_of("damping"), ": must be >= 0");
+  if (s.material_model == "linear") {
+    const double young = m.quantity("young", Dim::pressure);
+    UROSIM_CHECK(young > 0, m.path_of("young"), ": must be > 0");
+    w.shear_modulus = young / (2.0 * (1.0 + w.poisson));
+  } else {
+    const auto table = beside(scene, m.text("table"));
+    w.table = ShearModulusTable::from_csv(table);
+  }
+  m.done();
+}
+
+}  // namespace
+
+SolidSetup read_solid_setup(const Scene& scene, const Node& root) {
+  SolidSetup s;
+  const Node time = root.child("time");
+  s.dt = time.quantity_or_word("solid_dt", Dim::time, "auto", std::nullopt);
+  UROSIM_CHECK(!s.dt || *s.dt > 0, time.path_of("solid_dt"), ": must be > 0 s or auto");
+  s.safety = time.quantity("safety", Dim::none, 0.9);
+  UROSIM_CHECK(s.safety > 0 && s.safety <= 1, time.path_of("safety"), ": ", s.safety,
+               " is outside (0, 1]");
+  s.end_time = time.quantity("end", Dim::time, 0.0);
+  time.has("fluid_dt");
+  time.done();
+
+  if (auto out = root.optional_child("output")) {
+    s.fields_every = out->quantity("fields_every", Dim::time, 0.0);
+    s.series_every = out->quantity("series_every", Dim::time, 0.0);
+    out->has("dir");
+    out->has("probes");
+    out->done();
+  }
+
+  const Node solid = root.child("solid");
+  s.threads = static_cast<int>(solid.integer("threads", omp_get_num_procs()));
+  UROSIM_CHECK(s.threads >= 1, solid.path_of("threads"), ": must be >= 1");
+  read_mesh(scene, solid.child("mesh"), s);
+  s.quality = check_mesh(s.mesh, s.mesh_source);
+  read_material(scene, solid.child("material"), s);
+
+  if (auto solve = solid.optional_child("solve")) {
+    s.quasi_static = solve->choice("mode", {"dynamic", "quasi_static"}, "dynamic") == "quasi_static";
+    if (s.quasi_static) {
+      RelaxationOptions& r = s.relaxation;
+      r.ramp = solve->quantity("ramp", Dim::time, 0.0);
+      r.force_tolerance = solve->quantity("force_tolerance", Dim::none, r.force_tolerance);
+      r.kinetic_tolerance = solve->quantity("kinetic_tolerance", Dim::none, r.kinetic_tolerance);
+      r.max_steps = solve->integer("max_steps", r.max_steps);
+      r.estimate_every = static_cast<int>(solve->integer("estimate_every", r.estimate_every));
+      UROSIM_CHECK(r.max_steps > 0 && r.estimate_every > 0, solve->path(),
+                   ": max_steps and estimate_every must be > 0");
+    } else {
+      s.mass_damping = solve->quantity("mass_damping", Dim::frequency, 0.0);
+    }
+    solve->done();
+  }
+  UROSIM_CHECK(s.quasi_static || s.end_time > 0, time.path_of("end"),
+               ": a dynamic run needs an end time > 0 s");
+  solid.has("effects");  // read by the effects themselves
+  solid.done();
+  return s;
+}
+
+}  // namespace urosim::solid

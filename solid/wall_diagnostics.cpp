@@ -1,0 +1,78 @@
+#include "solid/wall_diagnostics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace urosim::solid {
+
+RadialDisplacement outer_radial_displacement_mid(const TetMesh& mesh, std::span<const double> x) {
+  RadialDisplacement r;
+  const auto it = mesh.node_sets.find("outer");
+  if (it == mesh.node_sets.end()) return r;
+  double lo[3], hi[3];
+  for (int c = 0; c < 3; ++c) {
+    lo[c] = std::numeric_limits<double>::max();
+    hi[c] = -lo[c];
+  }
+  for (int i = 0; i < mesh.num_nodes(); ++i)
+    for (int c = 0; c < 3; ++c) {
+      lo[c] = std::min(lo[c], mesh.x[3 * i + c]);
+      hi[c] = std::max(hi[c], mesh.x[3 * i + c]);
+    }
+  const double cx = 0.5 * (lo[0] + hi[0]), cy = 0.5 * (lo[1] + hi[1]);
+  const double zmid = 0.5 * (lo[2] + hi[2]), half_band = 0.05 * (hi[2] - lo[2]);
+  r.min = std::numeric_limits<double>::max();
+  r.max = -r.min;
+  double sum = 0;
+  for (int n : it->second) {
+    const double* X = &mesh.x[3 * n];
+    if (std::abs(X[2] - zmid) > half_band * (1 + 1e-12)) continue;
+    const double* p = &x[3 * n];
+    const double u = std::hypot(p[0] - cx, p[1] - cy) - std::hypot(X[0] - cx, X[1] - cy);
+    sum += u;
+    r.min = std::min(r.min, u);
+    r.max = std::max(r.max, u);
+    ++r.nodes;
+  }
+  if (r.nodes == 0) return RadialDisplacement{};
+  r.mean = sum / r.nodes;
+  return r;
+}
+
+WallFields wall_fields(const SolidSolver& solver) {
+  const SolidModel& model = solver.model();
+  const SolidState& s = solver.state();
+  WallFields f;
+  f.displacement.resize(s.x.size());
+  for (std::size_t i = 0; i < s.x.size(); ++i) f.displacement[i] = s.x[i] - model.mesh().x[i];
+  const auto stress = model.element_stress(s.x, s.v);
+  f.von_mises.resize(model.num_tets());
+  for (int e = 0; e < model.num_tets(); ++e)
+    f.von_mises[e] = von_mises(Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
+        &stress[9 * static_cast<std::size_t>(e)]));
+  ElementStats stats;
+  std::vector<double> scratch(s.x.size());
+  model.internal_forces(s.x, s.v, scratch, stats);
+  f.equivalent_strain = std::move(stats.eps_eq);
+  f.shear_modulus = std::move(stats.shear_modulus);
+  return f;
+}
+
+std::map<std::string, double> wall_results(const SolidSolver& solver) {
+  std::map<std::string, double> r;
+  const auto rd = outer_radial_displacement_mid(solver.model().mesh(), solver.state().x);
+  if (rd.nodes > 0) {
+    r["outer_radial_displacement_mid"] = rd.mean;
+    r["outer_radial_displacement_mid_min"] = rd.min;
+    r["outer_radial_displacement_mid_max"] = rd.max;
+  }
+  const WallFields f = wall_fields(solver);
+  r["max_von_mises"] = *std::max_element(f.von_mises.begin(), f.von_mises.end());
+  r["max_equivalent_strain"] =
+      *std::max_element(f.equivalent_strain.begin(), f.equivalent_strain.end());
+  r["kinetic_energy_final"] = solver.balance().kinetic_energy;
+  return r;
+}
+
+}  // namespace urosim::solid
