@@ -2,6 +2,8 @@
 /// Fields to HDF5 with an XDMF index that ParaView opens directly: an unstructured tetrahedral mesh
 /// (or a point cloud, e.g. IB points) with point and cell fields over time.
 #include <filesystem>
+#include <fstream>
+#include <initializer_list>
 #include <memory>
 #include <span>
 #include <string>

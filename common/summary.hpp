@@ -3,8 +3,10 @@
 /// Sections keep the order in which they are first set.
 #include <yaml-cpp/yaml.h>
 
+#include <concepts>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace urosim {
 
@@ -22,6 +24,15 @@ class Summary {
   void set(const std::string& section, const std::string& key, long value);
   void set(const std::string& section, const std::string& key, const std::string& value);
   void set(const std::string& section, const std::string& key, bool value);
+  /// Without these, set(s, k, 5) would be ambiguous and set(s, k, "text") would pick the bool.
+  void set(const std::string& section, const std::string& key, const char* value) {
+    set(section, key, std::string(value));
+  }
+  template <std::integral T>
+    requires(!std::same_as<T, bool>)
+  void set(const std::string& section, const std::string& key, T value) {
+    set(section, key, static_cast<long>(value));
+  }
   /// A result scalar (results: {...}); CGS unless the name says otherwise.
   void result(const std::string& key, double value) { set("results", key, value); }
   /// A list of strings under a section (files: {plots: [a.png, b.png]}).
