@@ -46,9 +46,20 @@ std::string expected_quantity(Dim dim) {
   return cat(with_article(dim), " (", accepted_units(dim), ")");
 }
 
+// "solid.material: missing; expected a map of settings; did you mean 'materail'?" — a typo of a
+// required key is reported where the key is missed, before done() could see the typo.
+std::string missing(const Node& n, const std::string& key, const std::string& expected) {
+  std::vector<std::string> present;
+  if (n.raw().IsMap())
+    for (const auto& kv : n.raw()) present.push_back(kv.first.as<std::string>());
+  const std::string near = did_you_mean(key, present);
+  return cat(n.path_of(key), ": missing; expected ", expected,
+             near.empty() ? "" : cat("; did you mean '", near, "'?"));
+}
+
 // A required scalar child; `expected` completes "expected ..." in the message.
 YAML::Node required_scalar(const Node& n, const std::string& key, const std::string& expected) {
-  UROSIM_CHECK(n.has(key), n.path_of(key), ": missing; expected ", expected);
+  UROSIM_CHECK(n.has(key), missing(n, key, expected));
   YAML::Node v = n.raw()[key];
   UROSIM_CHECK(v.IsScalar(), n.path_of(key), ": expected ", expected, ", got ", describe(v));
   return v;
@@ -227,7 +238,7 @@ YAML::Node Node::scalar_at(const std::string& key) const {
 }
 
 Node Node::child(const std::string& key) const {
-  UROSIM_CHECK(has(key), path_of(key), ": missing; expected a map of settings");
+  UROSIM_CHECK(has(key), missing(*this, key, "a map of settings"));
   auto out = optional_child(key);
   return *out;
 }
@@ -255,7 +266,7 @@ std::vector<double> Node::quantities(const std::string& key, Dim dim, std::size_
   const std::string expected = n == 0
                                    ? cat("a list of ", expected_quantity(dim))
                                    : cat("a list of ", n, " values, each ", expected_quantity(dim));
-  UROSIM_CHECK(has(key), path_of(key), ": missing; expected ", expected);
+  UROSIM_CHECK(has(key), missing(*this, key, expected));
   const YAML::Node v = node_[key];
   UROSIM_CHECK(v.IsSequence(), path_of(key), ": expected ", expected, ", got ", describe(v));
   UROSIM_CHECK(n == 0 || v.size() == n, path_of(key), ": expected ", n, " values, got ", v.size());
@@ -294,7 +305,7 @@ std::string Node::choice(const std::string& key, const std::vector<std::string>&
 }
 
 std::vector<std::string> Node::texts(const std::string& key) const {
-  UROSIM_CHECK(has(key), path_of(key), ": missing; expected a list of names");
+  UROSIM_CHECK(has(key), missing(*this, key, "a list of names"));
   const YAML::Node v = node_[key];
   if (v.IsScalar()) return {v.Scalar()};
   UROSIM_CHECK(v.IsSequence(), path_of(key), ": expected a list of names, got ", describe(v));

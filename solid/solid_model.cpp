@@ -60,40 +60,48 @@ void SolidModel::element_loop(std::span<const double> x, std::span<const double>
   const double g_const = material_.shear_modulus;
   const ShearModulusTable* table = kTable ? &*material_.table : nullptr;
   long clamped = 0;
+  double min_j = 1;
+  int min_j_element = -1;
 #pragma omp parallel for schedule(static) reduction(+ : clamped)
   for (int e = 0; e < ne; ++e) {
     const auto& t = mesh_.tets[e];
-    double g_used = g_const;
+    double g_used = g_const, eps = 0;
     bool out_of_table = false;
-    const auto r = tet_response(corners(x, t), corners(v, t), ref_[e], nu, mu, [&](double eps) {
-      if constexpr (kTable) g_used = (*table)(eps, out_of_table);
-      return g_used;
-    });
+    const double J = tet_forces<kDamped, kTable>(
+        corners(x, t), corners(v, t), ref_[e], nu, mu,
+        [&](double eps_eq) {
+          if constexpr (kTable) g_used = (*table)(eps_eq, out_of_table);
+          return g_used;
+        },
+        &element_force_[12 * static_cast<std::size_t>(e)], eps);
     clamped += out_of_table ? 1 : 0;
-    double* fe = &element_force_[12 * static_cast<std::size_t>(e)];
-    for (int a = 0; a < 4; ++a)
-      for (int c = 0; c < 3; ++c) fe[3 * a + c] = r.force[a][c];
-    stats.eps_eq[e] = r.eps_eq;
-    stats.shear_modulus[e] = g_used;
-    if (r.J <= 0.0) {
+    if constexpr (kTable) {
+      stats.eps_eq[e] = eps;
+      stats.shear_modulus[e] = g_used;
+    }
+    if (J <= 0.0) {
 #pragma omp critical(urosim_min_j)
-      if (r.J < stats.min_J) {
-        stats.min_J = r.J;
-        stats.min_J_element = e;
+      if (J < min_j || (J == min_j && e < min_j_element)) {
+        min_j = J;
+        min_j_element = e;
       }
     }
   }
   stats.clamped = clamped;
+  stats.min_J = min_j;
+  stats.min_J_element = min_j_element;
 }
 
 void SolidModel::internal_forces(std::span<const double> x, std::span<const double> v,
                                  std::span<double> f, ElementStats& stats) const {
   const int ne = num_tets(), nn = num_nodes();
-  stats.eps_eq.resize(ne);
-  stats.shear_modulus.resize(ne);
-  stats.min_J = 1;
-  stats.min_J_element = -1;
   const bool table = material_.table.has_value(), damped = material_.damping != 0.0;
+  // Per-element strain and modulus are kept only where a table makes them vary; a linear wall
+  // fills them at output time (element_stress and wall_fields).
+  if (table) {
+    stats.eps_eq.resize(ne);
+    stats.shear_modulus.resize(ne);
+  }
   if (table && damped) element_loop<true, true>(x, v, stats);
   else if (table) element_loop<true, false>(x, v, stats);
   else if (damped) element_loop<false, true>(x, v, stats);
@@ -113,19 +121,24 @@ void SolidModel::internal_forces(std::span<const double> x, std::span<const doub
   }
 }
 
-std::vector<double> SolidModel::element_stress(std::span<const double> x,
-                                               std::span<const double> v) const {
-  std::vector<double> out(9 * static_cast<std::size_t>(num_tets()));
+SolidModel::ElementFields SolidModel::element_fields(std::span<const double> x,
+                                                     std::span<const double> v) const {
+  const int ne = num_tets();
+  ElementFields out{std::vector<double>(ne), std::vector<double>(ne), std::vector<double>(ne)};
   const double nu = material_.poisson, mu = material_.damping;
 #pragma omp parallel for schedule(static)
-  for (int e = 0; e < num_tets(); ++e) {
-    const auto& t = mesh_.tets[e];
-    const auto r = tet_response(corners(x, t), corners(v, t), ref_[e], nu, mu, [&](double eps) {
-      bool clamped = false;
-      return material_.table ? (*material_.table)(eps, clamped) : material_.shear_modulus;
-    });
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) out[9 * static_cast<std::size_t>(e) + 3 * i + j] = r.cauchy(i, j);
+  for (int e = 0; e < ne; ++e) {
+    double g = material_.shear_modulus;
+    const auto r =
+        tet_response(corners(x, mesh_.tets[e]), corners(v, mesh_.tets[e]), ref_[e], nu, mu,
+                     [&](double eps) {
+                       bool clamped = false;
+                       if (material_.table) g = (*material_.table)(eps, clamped);
+                       return g;
+                     });
+    out.von_mises[e] = von_mises(r.cauchy);
+    out.eps_eq[e] = r.eps_eq;
+    out.shear_modulus[e] = g;
   }
   return out;
 }

@@ -37,8 +37,11 @@ class SolidModel {
   void internal_forces(std::span<const double> x, std::span<const double> v, std::span<double> f,
                        ElementStats& stats) const;
 
-  /// Cauchy stress of every element (9 per element, row-major) at x, v: for output only.
-  std::vector<double> element_stress(std::span<const double> x, std::span<const double> v) const;
+  /// Per-element output figures at x, v (for fields and results, not for stepping).
+  struct ElementFields {
+    std::vector<double> von_mises, eps_eq, shear_modulus;  ///< Ba, -, Ba
+  };
+  ElementFields element_fields(std::span<const double> x, std::span<const double> v) const;
 
   /// Stable explicit time step (s): smallest altitude over the dilatational wave speed
   /// sqrt((lambda + 2G)/rho) with the largest G the law can use, reduced for the damping of the

@@ -88,6 +88,43 @@ inline TetResponse tet_response(const std::array<const double*, 4>& x,
   return r;
 }
 
+/// The element loop's fast path: the same nodal forces as tet_response, from the first Piola
+/// stress written with the cofactor cof F = J F^-T, which needs no inverse and no F F^T:
+///   P = T cof F = a [G a J F + (3K e_s - G) cof F + 2 mu D cof F],  a = |J|^(-2/3),
+///   e_s = (|J|^(2/3) - 1) / 2,  D = sym(Fdot cof F^T / J)        (Eq 2.45 times cof F)
+/// `kStrain` computes Eq 3.24 (needed by a modulus table); otherwise eps_eq is left at 0.
+/// @post f[3 a + c] is component c of the force on node a; returns det F.
+template <bool kDamped, bool kStrain, typename ModulusFn>
+inline double tet_forces(const std::array<const double*, 4>& x, const std::array<const double*, 4>& v,
+                         const TetReference& ref, double nu, double mu_bar, ModulusFn&& modulus,
+                         double* f, double& eps_eq) {
+  const Mat3 F = edge_matrix(x) * ref.dm_inv;
+  Mat3 cof;
+  cof.col(0) = F.col(1).cross(F.col(2));
+  cof.col(1) = F.col(2).cross(F.col(0));
+  cof.col(2) = F.col(0).cross(F.col(1));
+  const double J = F.col(0).dot(cof.col(0));
+  eps_eq = 0;
+  if constexpr (kStrain) eps_eq = equivalent_strain(F, nu);
+  const double G = modulus(eps_eq);
+  const double a = 1.0 / std::cbrt(J * J);
+  const double three_k = 2.0 * G * (1.0 + nu) / (1.0 - 2.0 * nu);
+  const double es = 0.5 * (1.0 / a - 1.0);
+  Mat3 P = (G * a * J) * F + (three_k * es - G) * cof;
+  if constexpr (kDamped) {
+    const Mat3 L = edge_matrix(v) * ref.dm_inv * cof.transpose() / J;
+    P.noalias() += mu_bar * (L + L.transpose()) * cof;
+  }
+  const Mat3 f123 = (-ref.volume * a) * P * ref.dm_inv.transpose();
+  for (int c = 0; c < 3; ++c) {
+    f[3 + c] = f123(c, 0);
+    f[6 + c] = f123(c, 1);
+    f[9 + c] = f123(c, 2);
+    f[c] = -(f123(c, 0) + f123(c, 1) + f123(c, 2));
+  }
+  return J;
+}
+
 /// von Mises equivalent stress of a Cauchy stress.
 inline double von_mises(const Mat3& s) {
   const double a = s(0, 0) - s(1, 1), b = s(1, 1) - s(2, 2), c = s(2, 2) - s(0, 0);

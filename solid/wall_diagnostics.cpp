@@ -46,16 +46,10 @@ WallFields wall_fields(const SolidSolver& solver) {
   WallFields f;
   f.displacement.resize(s.x.size());
   for (std::size_t i = 0; i < s.x.size(); ++i) f.displacement[i] = s.x[i] - model.mesh().x[i];
-  const auto stress = model.element_stress(s.x, s.v);
-  f.von_mises.resize(model.num_tets());
-  for (int e = 0; e < model.num_tets(); ++e)
-    f.von_mises[e] = von_mises(Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
-        &stress[9 * static_cast<std::size_t>(e)]));
-  ElementStats stats;
-  std::vector<double> scratch(s.x.size());
-  model.internal_forces(s.x, s.v, scratch, stats);
-  f.equivalent_strain = std::move(stats.eps_eq);
-  f.shear_modulus = std::move(stats.shear_modulus);
+  auto e = model.element_fields(s.x, s.v);
+  f.von_mises = std::move(e.von_mises);
+  f.equivalent_strain = std::move(e.eps_eq);
+  f.shear_modulus = std::move(e.shear_modulus);
   return f;
 }
 

@@ -17,3 +17,10 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/support/calibrate_ureter_fung.cpp)
   target_include_directories(calibrate_ureter_fung PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(calibrate_ureter_fung PRIVATE urosim_solid_lib)
 endif()
+
+# Python tools (sweeps, refinement studies), under Debian's python with PyYAML and matplotlib.
+foreach(t study_math sweep_fake)
+  add_test(NAME tools_${t} COMMAND /usr/bin/python3 -m unittest discover
+           -s ${CMAKE_CURRENT_SOURCE_DIR}/unit/tools -p test_${t}.py)
+  set_tests_properties(tools_${t} PROPERTIES LABELS unit)
+endforeach()

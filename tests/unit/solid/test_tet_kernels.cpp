@@ -366,3 +366,38 @@ TEST(TetKernelVonMises, UniaxialShearHydrostatic) {
 }
 
 }  // namespace
+
+// The element loop's fast path (cofactor form of the first Piola stress) must give the forces of
+// the reference path tet_response, damped and undamped, to rounding (1e-12 of the force scale).
+TEST(TetKernelFastPath, CofactorFormEqualsReferencePath) {
+  using namespace urosim::solid;
+  const double X[4][3] = {{0, 0, 0}, {0.1, 0.01, 0}, {0.02, 0.12, 0.01}, {0.01, 0.02, 0.09}};
+  Mat3 F;
+  F << 1.08, 0.05, -0.02, 0.03, 0.93, 0.04, -0.01, 0.06, 1.12;
+  Mat3 L;
+  L << 0.3, -0.2, 0.1, 0.05, -0.4, 0.2, 0.1, 0.0, 0.25;
+  double x[4][3], v[4][3];
+  for (int a = 0; a < 4; ++a) {
+    const Vec3 p = F * Vec3(X[a][0], X[a][1], X[a][2]), w = L * p;
+    for (int c = 0; c < 3; ++c) {
+      x[a][c] = p[c];
+      v[a][c] = w[c];
+    }
+  }
+  const std::array<const double*, 4> Xp{X[0], X[1], X[2], X[3]}, xp{x[0], x[1], x[2], x[3]},
+      vp{v[0], v[1], v[2], v[3]};
+  const TetReference ref = make_reference(Xp);
+  const auto modulus = [](double eps) { return 18000.0 * (1.0 + 3.0 * eps); };
+  for (double mu : {0.0, 2.5}) {
+    const TetResponse slow = tet_response(xp, vp, ref, 0.35, mu, modulus);
+    double f[12], eps = 0;
+    const double J = mu != 0 ? tet_forces<true, true>(xp, vp, ref, 0.35, mu, modulus, f, eps)
+                             : tet_forces<false, true>(xp, vp, ref, 0.35, mu, modulus, f, eps);
+    double scale = 0;
+    for (int a = 0; a < 4; ++a) scale = std::max(scale, slow.force[a].norm());
+    for (int a = 0; a < 4; ++a)
+      for (int c = 0; c < 3; ++c) EXPECT_NEAR(f[3 * a + c], slow.force[a][c], 1e-12 * scale);
+    EXPECT_NEAR(J, slow.J, 1e-14);
+    EXPECT_NEAR(eps, slow.eps_eq, 1e-14);
+  }
+}
