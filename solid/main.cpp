@@ -7,6 +7,7 @@
 ///   build/solid/solid configs/single_element_uniaxial.yaml --out out/uniaxial
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -134,7 +135,8 @@ int run(const Args& args, Summary& summary, fs::path& out) {
   TetFieldWriter fields(out, "fields", model.num_nodes(), tets);
   CsvWriter series(out / "series.csv",
                    {"time_s", "kinetic_energy", "external_work", "damping_work",
-                    "residual_ratio", "outer_radial_displacement_mid"});
+                    "residual_ratio", "outer_radial_displacement_mid", "max_equivalent_strain",
+                    "shear_modulus_at_max_strain"});
   write_fields(fields, solver);
   double next_fields = setup.fields_every, next_series = 0;
   const auto record = [&](const SolidSolver& s) {
@@ -143,9 +145,12 @@ int run(const Args& args, Summary& summary, fs::path& out) {
                                             : s.state().step % 100 == 0;
     if (due) {
       const Balance& b = s.balance();
+      const auto e = model.element_fields(s.state().x, s.state().v);
+      const auto k = std::max_element(e.eps_eq.begin(), e.eps_eq.end()) - e.eps_eq.begin();
       series.row({t, b.kinetic_energy, s.state().external_work, s.state().damping_work,
                   b.external > 0 ? b.residual / b.external : b.residual,
-                  outer_radial_displacement_mid(model.mesh(), s.state().x).mean});
+                  outer_radial_displacement_mid(model.mesh(), s.state().x).mean, e.eps_eq[k],
+                  e.shear_modulus[k]});
       next_series += setup.series_every;
     }
     if (setup.fields_every > 0 && t >= next_fields - 1e-12 * dt) {
@@ -159,17 +164,27 @@ int run(const Args& args, Summary& summary, fs::path& out) {
     if (setup.end_time > 0)
       setup.relaxation.max_steps =
           std::min(setup.relaxation.max_steps, static_cast<long>(std::ceil(setup.end_time / dt)));
-    Progress progress(static_cast<double>(setup.relaxation.max_steps), "relaxation step");
+    // Progress of a relaxation is the decades of out-of-balance force removed, out of those the
+    // tolerance asks for.
+    const double decades = -std::log10(setup.relaxation.force_tolerance);
+    const auto fraction = [&](const SolidSolver& s) {
+      const Balance& b = s.balance();
+      const double ratio = b.external > 0 ? b.residual / b.external : 1.0;
+      return std::clamp(-std::log10(std::max(ratio, 1e-300)) / decades, 0.0, 1.0);
+    };
+    Progress progress(1.0, "relaxation, residual decades");
     const RelaxationResult r = relax(solver, setup.relaxation, [&](const SolidSolver& s) {
       record(s);
-      progress.update(static_cast<double>(s.state().step), s.state().step);
+      progress.update(fraction(s), s.state().step);
     });
-    progress.finish(static_cast<double>(solver.state().step), solver.state().step);
+    progress.finish(fraction(solver), solver.state().step);
     summary.set("solve", "mode", std::string("quasi_static"));
     summary.set("solve", "converged", r.converged);
     summary.set("solve", "steps", r.steps);
     summary.set("solve", "residual_ratio", r.residual_ratio);
     summary.set("solve", "lowest_mode_rad_per_s", r.omega);
+    summary.set("solve", "fictitious_dt_min", r.min_dt);
+    summary.set("solve", "fictitious_dt_max", r.max_dt);
     if (!r.converged)
       throw RunError(cat("solid: dynamic relaxation did not converge in ", r.steps,
                          " steps (out-of-balance ", r.residual_ratio,

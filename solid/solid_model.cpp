@@ -143,8 +143,8 @@ SolidModel::ElementFields SolidModel::element_fields(std::span<const double> x,
   return out;
 }
 
-double SolidModel::stable_time_step(double mass_damping) const {
-  const double G = material_.max_shear_modulus(), nu = material_.poisson;
+double SolidModel::stable_time_step(double mass_damping, double G) const {
+  const double nu = material_.poisson;
   const double lambda = 2.0 * G * nu / (1.0 - 2.0 * nu);
   const double modulus = lambda + 2.0 * G;  // P-wave modulus
   const double cp = std::sqrt(modulus / material_.density);

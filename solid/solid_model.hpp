@@ -48,7 +48,11 @@ class SolidModel {
   /// highest mode (central difference: omega dt <= 2 (sqrt(1 + xi^2) - xi)). Eq 2.48 as printed
   /// uses lambda + 2G/3 and is ~20% too permissive (errata.md). `mass_damping` is the
   /// mass-proportional coefficient (1/s) of dynamic relaxation, 0 otherwise.
-  double stable_time_step(double mass_damping = 0.0) const;
+  double stable_time_step(double mass_damping = 0.0) const {
+    return stable_time_step(mass_damping, material_.max_shear_modulus());
+  }
+  /// The same limit for a wall whose stiffest element has shear modulus G.
+  double stable_time_step(double mass_damping, double shear_modulus) const;
   double min_altitude() const { return min_altitude_; }
 
  private:

@@ -99,6 +99,8 @@ SolidSetup read_solid_setup(const Scene& scene, const Node& root) {
     if (s.quasi_static) {
       RelaxationOptions& r = s.relaxation;
       r.ramp = solve->quantity("ramp", Dim::time, 0.0);
+      r.adaptive_dt = !s.dt.has_value();
+      r.safety = s.safety;
       r.force_tolerance = solve->quantity("force_tolerance", Dim::none, r.force_tolerance);
       r.kinetic_tolerance = solve->quantity("kinetic_tolerance", Dim::none, r.kinetic_tolerance);
       r.max_steps = solve->integer("max_steps", r.max_steps);

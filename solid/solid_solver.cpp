@@ -1,5 +1,6 @@
 #include "solid/solid_solver.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -28,7 +29,7 @@ SolidSolver::SolidSolver(const SolidModel& model, std::vector<std::unique_ptr<So
 
 void SolidSolver::set_velocities(std::span<const double> v) {
   state_.v.assign(v.begin(), v.end());
-  for (const auto* e : constraint_effects_) e->constrain(state_.v);
+  for (const auto* e : constraint_effects_) e->impose(state_.x, state_.v, state_.time);
 }
 
 void SolidSolver::step(double load_factor) {
@@ -76,7 +77,7 @@ void SolidSolver::step(double load_factor) {
       damp += c * m * v_mid * v_mid * dt_;
     }
   }
-  for (const auto* e : constraint_effects_) e->constrain_positions(state_.x);
+  for (const auto* e : constraint_effects_) e->impose(state_.x, state_.v, state_.time + dt_);
   UROSIM_ASSERT(r2 == r2);
   if (!std::isfinite(r2) || !std::isfinite(ke))
     throw RunError(cat("solid: the solution is not finite at t = ", state_.time, " s, step ",
@@ -85,6 +86,7 @@ void SolidSolver::step(double load_factor) {
   state_.external_work += work;
   state_.damping_work += damp;
   state_.time += dt_;
+  last_dt_ = dt_;
   ++state_.step;
 }
 
@@ -101,7 +103,7 @@ void SolidSolver::estimate_frequency() {
 #pragma omp parallel for schedule(static) reduction(+ : num, den)
     for (std::size_t i = 0; i < f_int_.size(); ++i) {
       if (!free_[i]) continue;
-      const double dx = dt_ * state_.v[i];  // x(t) - x(t - dt)
+      const double dx = last_dt_ * state_.v[i];  // x(t) - x(t - dt)
       num -= dx * (f_int_[i] - f_int_prev_[i]);
       den += mass[i / 3] * dx * dx;
     }
@@ -113,12 +115,22 @@ void SolidSolver::estimate_frequency() {
 RelaxationResult relax(SolidSolver& solver, const RelaxationOptions& o,
                        const std::function<void(const SolidSolver&)>& on_step) {
   RelaxationResult r;
-  const double dt = solver.dt();
   solver.track_frequency(true);
+  const SolidModel& model = solver.model();
+  const bool adaptive = o.adaptive_dt && model.material().table.has_value();
+  r.min_dt = r.max_dt = solver.dt();
   for (long k = 0; k < o.max_steps; ++k) {
     const double t = solver.state().time;
-    const double load = o.ramp > 0 ? std::min(1.0, (t + dt) / o.ramp) : 1.0;
+    const double load = o.ramp > 0 ? std::min(1.0, (t + solver.dt()) / o.ramp) : 1.0;
     solver.step(load);
+    if (adaptive) {
+      const auto& eps = solver.element_stats().eps_eq;
+      const double eps_max = eps.empty() ? 0.0 : *std::max_element(eps.begin(), eps.end());
+      const double g = model.material().table->max_modulus_up_to(1.2 * eps_max + 0.02);
+      solver.set_dt(o.safety * model.stable_time_step(solver.state().mass_damping, g));
+      r.min_dt = std::min(r.min_dt, solver.dt());
+      r.max_dt = std::max(r.max_dt, solver.dt());
+    }
     if (k % o.estimate_every == 0) {
       const double omega = solver.rayleigh_frequency();
       if (omega > 0) {

@@ -34,6 +34,8 @@ class SolidSolver {
   void set_velocities(std::span<const double> v);
 
   double dt() const { return dt_; }
+  /// Changes the step from the next step on (dynamic relaxation's fictitious time only).
+  void set_dt(double dt) { dt_ = dt; }
   const Balance& balance() const { return balance_; }
   const ElementStats& element_stats() const { return stats_; }
   const SolidModel& model() const { return model_; }
@@ -64,6 +66,7 @@ class SolidSolver {
   long clamped_total_ = 0;
   void estimate_frequency();
   bool track_ = false;
+  double last_dt_ = 0;  // the step that produced the current positions
   std::vector<double> f_int_prev_;
   double omega_ = 0;
 };
@@ -78,6 +81,11 @@ struct RelaxationOptions {
   double kinetic_tolerance = 1e-12;
   long max_steps = 1000000;
   int estimate_every = 20;
+  /// With a modulus table and dt auto: the fictitious step follows the stiffest modulus in use
+  /// (the table's largest G up to 1.2 x the largest equivalent strain + 0.02), times `safety`.
+  /// Equilibrium does not depend on the fictitious dynamics; dynamic runs never do this.
+  bool adaptive_dt = false;
+  double safety = 0.9;
 };
 
 struct RelaxationResult {
@@ -85,6 +93,7 @@ struct RelaxationResult {
   long steps = 0;
   double residual_ratio = 0;  ///< |r| / |f_ext| at the end
   double omega = 0;           ///< last estimate of the lowest participating mode (rad/s)
+  double min_dt = 0, max_dt = 0;  ///< the fictitious steps taken (s)
 };
 
 /// Runs dynamic relaxation from the solver's current state. `on_step` (may be empty) is called

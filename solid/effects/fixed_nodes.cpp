@@ -28,8 +28,11 @@ void FixedNodes::constrain(std::span<double> per_node) const {
   for (int d : dofs_) per_node[d] = 0.0;
 }
 
-void FixedNodes::constrain_positions(std::span<double> x) const {
-  for (std::size_t k = 0; k < dofs_.size(); ++k) x[dofs_[k]] = x0_[k];
+void FixedNodes::impose(std::span<double> x, std::span<double> v, double) const {
+  for (std::size_t k = 0; k < dofs_.size(); ++k) {
+    x[dofs_[k]] = x0_[k];
+    v[dofs_[k]] = 0.0;
+  }
 }
 
 }  // namespace urosim::solid

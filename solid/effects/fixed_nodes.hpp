@@ -15,7 +15,7 @@ class FixedNodes final : public SolidEffect {
   std::string label() const override { return "fixed_nodes"; }
   unsigned hooks() const override { return kConstraint; }
   void constrain(std::span<double> per_node) const override;
-  void constrain_positions(std::span<double> x) const override;
+  void impose(std::span<double> x, std::span<double> v, double t) const override;
 
  private:
   std::vector<int> dofs_;  // 3 * node + component, sorted

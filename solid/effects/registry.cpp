@@ -4,6 +4,7 @@
 #include "solid/effects/external_pressure.hpp"
 #include "solid/effects/fixed_nodes.hpp"
 #include "solid/effects/gravity.hpp"
+#include "solid/effects/prescribed_motion.hpp"
 
 namespace urosim::solid {
 
@@ -24,6 +25,7 @@ constexpr Entry kEffects[] = {
     {"fixed_nodes", &make<FixedNodes>},
     {"external_pressure", &make<ExternalPressure>},
     {"gravity", &make<Gravity>},
+    {"prescribed_motion", &make<PrescribedMotion>},
 };
 
 template <typename Map>

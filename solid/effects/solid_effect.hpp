@@ -29,10 +29,10 @@ class SolidEffect {
   /// ramp; 1 in dynamic runs), to f (3 per node, dyn).
   virtual void add_forces(const SolidState& /*state*/, double /*t*/, double /*load_factor*/,
                           std::span<double> /*f*/) const {}
-  /// Zeroes the constrained components of a per-node vector (velocities, forces).
+  /// Zeroes the constrained components of a per-node vector (forces, free-dof masks).
   virtual void constrain(std::span<double> /*per_node*/) const {}
-  /// Imposes the constrained components of positions (their reference values).
-  virtual void constrain_positions(std::span<double> /*x*/) const {}
+  /// Imposes the constrained components of positions and velocities at time t.
+  virtual void impose(std::span<double> /*x*/, std::span<double> /*v*/, double /*t*/) const {}
 };
 
 }  // namespace urosim::solid

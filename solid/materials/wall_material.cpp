@@ -115,6 +115,13 @@ double ShearModulusTable::max_modulus() const {
   return *std::max_element(g_.begin(), g_.end());
 }
 
+double ShearModulusTable::max_modulus_up_to(double eps) const {
+  bool clamped = false;
+  double g = (*this)(eps, clamped);
+  for (std::size_t k = 0; k < eps_.size() && eps_[k] <= eps; ++k) g = std::max(g, g_[k]);
+  return g;
+}
+
 double ShearModulusTable::min_modulus() const {
   return *std::min_element(g_.begin(), g_.end());
 }

@@ -19,6 +19,8 @@ class ShearModulusTable {
   /// G(eps) with linear interpolation; sets `clamped` when eps lies outside the table.
   double operator()(double eps, bool& clamped) const;
   double max_modulus() const;
+  /// The largest G the table gives for equivalent strains in [0, eps].
+  double max_modulus_up_to(double eps) const;
   double min_modulus() const;
   const std::vector<double>& strains() const { return eps_; }
   const std::vector<double>& moduli() const { return g_; }

@@ -2,9 +2,9 @@
 // geometric nonlinearity is below 1e-4, against Lame (validation.md): axially free ends -> the
 // open-ended formula (the thesis's Eq 3.11); clamped ends -> plane strain at mid-length. Over three
 // meshes with refinement ratio ~1.4 the error must fall; the observed order is printed.
-// The default suite uses a 2 cm tube (the clamped-end boundary layer decays as exp(-8 z/cm) for
-// this wall, so mid-length is plane strain to 1e-6) and coarse meshes; the Long variant the
-// thesis's 8 cm tube and finer meshes.
+// The thesis's 8 cm tube: clamped ends leave an axial strain of order (end-layer slack) / length
+// at mid-length (0.5% of u_r on a 2 cm tube at these meshes), so shorter tubes are not plane strain
+// enough. The default suite runs three coarse meshes, the Long variant three finer ones.
 #include <cmath>
 #include <cstdio>
 
@@ -66,14 +66,14 @@ void run_lame_study(const Case& c, const std::string& tag) {
 }
 
 // Refinement ratio ~1.4 in every direction between levels.
-const std::vector<Level> kCoarse = {{16, 2, 10}, {23, 3, 14}, {32, 4, 20}};
+const std::vector<Level> kCoarse = {{16, 2, 40}, {23, 3, 56}, {32, 4, 80}};
 const std::vector<Level> kFine = {{24, 2, 80}, {34, 3, 112}, {48, 4, 160}};
 
 TEST(LameTube, AxiallyFreeEndsMatchOpenEndedFormula) {
-  run_lame_study({false, 2.0, kCoarse}, "lame_free");
+  run_lame_study({false, 8.0, kCoarse}, "lame_free");
 }
 TEST(LameTube, ClampedEndsMatchPlaneStrainAtMidLength) {
-  run_lame_study({true, 2.0, kCoarse}, "lame_clamped");
+  run_lame_study({true, 8.0, kCoarse}, "lame_clamped");
 }
 TEST(LongLameTube, AxiallyFreeThesisTube) { run_lame_study({false, 8.0, kFine}, "lame_free_long"); }
 TEST(LongLameTube, ClampedThesisTube) { run_lame_study({true, 8.0, kFine}, "lame_clamped_long"); }

@@ -16,8 +16,10 @@
 namespace urosim::testing {
 namespace {
 
-const std::vector<std::string> kCoarseTube = {"solid.mesh.length=2 cm", "solid.mesh.around=24",
-                                              "solid.mesh.through=3", "solid.mesh.along=20"};
+// The coarsest mesh that meets the bound with margin: at (24, 3) the linear wall is 2.3% off at
+// 2000 Ba, at (36, 5) 0.5%, at (48, 6) 0.0% (circumference and wall resolution dominate).
+const std::vector<std::string> kCoarseTube = {"solid.mesh.length=2 cm", "solid.mesh.around=36",
+                                              "solid.mesh.through=5", "solid.mesh.along=16"};
 
 std::vector<std::string> with(std::vector<std::string> base, const std::vector<std::string>& more) {
   base.insert(base.end(), more.begin(), more.end());
