@@ -32,8 +32,8 @@ std::string cat(const Args&... args) {
 }  // namespace urosim
 
 /// Always-on check of input; throws urosim::InputError with the concatenated message.
-#define UROSIM_CHECK(cond, ...)                                   \
-  do {                                                            \
+#define UROSIM_CHECK(cond, ...)                                          \
+  do {                                                                   \
     if (!(cond)) throw ::urosim::InputError(::urosim::cat(__VA_ARGS__)); \
   } while (0)
 

@@ -22,7 +22,8 @@ struct FieldView {
 /// rewritten after every step, so it always lists exactly the steps the .h5 holds.
 class TetFieldWriter {
  public:
-  /// @param tets  4 node indices per tetrahedron (0-based); empty for a point cloud (XDMF Polyvertex)
+  /// @param tets  4 node indices per tetrahedron (0-based); empty for a point cloud (XDMF
+  /// Polyvertex)
   TetFieldWriter(const std::filesystem::path& dir, const std::string& stem, std::size_t num_nodes,
                  std::span<const int> tets);
   ~TetFieldWriter();
@@ -30,8 +31,8 @@ class TetFieldWriter {
   TetFieldWriter& operator=(const TetFieldWriter&) = delete;
 
   /// One time step: current node positions (3 per node, cm) and the fields.
-  void write(double time, std::span<const double> positions, const std::vector<FieldView>& point_fields,
-             const std::vector<FieldView>& cell_fields);
+  void write(double time, std::span<const double> positions,
+             const std::vector<FieldView>& point_fields, const std::vector<FieldView>& cell_fields);
 
   int steps_written() const;
   std::filesystem::path xdmf_path() const;

@@ -14,7 +14,9 @@ void set_log_prefix(const std::string& prefix);
 /// A line to stderr with the prefix.
 void log_line(const std::string& text);
 template <typename... Args>
-void log_info(const Args&... args) { log_line(cat(args...)); }
+void log_info(const Args&... args) {
+  log_line(cat(args...));
+}
 
 /// Seconds since an arbitrary epoch (steady clock).
 double wall_now();
@@ -33,7 +35,8 @@ class Timers {
 /// Adds the scope's wall time to one timer.
 class ScopedTimer {
  public:
-  ScopedTimer(Timers& timers, const std::string& name) : timers_(timers), name_(name), t0_(wall_now()) {}
+  ScopedTimer(Timers& timers, const std::string& name)
+      : timers_(timers), name_(name), t0_(wall_now()) {}
   ~ScopedTimer() { timers_.add(name_, wall_now() - t0_); }
   ScopedTimer(const ScopedTimer&) = delete;
   ScopedTimer& operator=(const ScopedTimer&) = delete;

@@ -51,7 +51,8 @@ std::string expected_quantity(Dim dim) {
 std::string missing(const Node& n, const std::string& key, const std::string& expected) {
   std::vector<std::string> present;
   if (n.raw().IsMap())
-    for (const auto& kv : n.raw()) present.push_back(kv.first.as<std::string>());
+    for (const auto& kv : n.raw())
+      present.push_back(kv.first.as<std::string>());
   const std::string near = did_you_mean(key, present);
   return cat(n.path_of(key), ": missing; expected ", expected,
              near.empty() ? "" : cat("; did you mean '", near, "'?"));

@@ -89,7 +89,8 @@ class Scene {
   const std::filesystem::path& file() const { return file_; }
   /// `scene:` name, or the file stem when absent.
   const std::string& name() const { return name_; }
-  /// A hash (hex, 16 digits) of the scene after overrides: both executables of a coupled run compare it.
+  /// A hash (hex, 16 digits) of the scene after overrides: both executables of a coupled run
+  /// compare it.
   const std::string& hash() const { return hash_; }
   /// The scene after overrides, as YAML text (written into the out dir as scene.yaml).
   std::string dump() const;

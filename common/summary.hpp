@@ -29,8 +29,8 @@ class Summary {
     set(section, key, std::string(value));
   }
   template <std::integral T>
-    requires(!std::same_as<T, bool>)
-  void set(const std::string& section, const std::string& key, T value) {
+  requires(!std::same_as<T, bool>) void set(const std::string& section, const std::string& key,
+                                            T value) {
     set(section, key, static_cast<long>(value));
   }
   /// A result scalar (results: {...}); CGS unless the name says otherwise.

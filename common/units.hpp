@@ -25,11 +25,13 @@ enum class Dim {
 /// Human name of a dimension ("pressure").
 std::string_view dim_name(Dim dim);
 
-/// The accepted unit suffixes of a dimension, comma separated ("Ba, Pa, kPa, mmHg, cmH2O, dyn/cm2").
+/// The accepted unit suffixes of a dimension, comma separated ("Ba, Pa, kPa, mmHg, cmH2O,
+/// dyn/cm2").
 std::string accepted_units(Dim dim);
 
-/// Parses "2500 Ba", "0.4 mmHg", "3 mm", "1e-5 s", or a bare number (taken as already CGS) into CGS.
-/// Unit suffixes are case-sensitive (kPa, not kpa). `key` is the full key path used in the message.
+/// Parses "2500 Ba", "0.4 mmHg", "3 mm", "1e-5 s", or a bare number (taken as already CGS) into
+/// CGS. Unit suffixes are case-sensitive (kPa, not kpa). `key` is the full key path used in the
+/// message.
 /// @throws InputError "solid.material.young: '5 kpa' — unknown unit 'kpa'; accepted: Ba, Pa, ..."
 double parse_quantity(std::string_view text, Dim dim, std::string_view key);
 

@@ -40,8 +40,10 @@ Args parse_args(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if ((arg == "--out" || arg == "--set") && i + 1 < argc) {
-      if (arg == "--out") a.out = argv[++i];
-      else a.overrides.emplace_back(argv[++i]);
+      if (arg == "--out")
+        a.out = argv[++i];
+      else
+        a.overrides.emplace_back(argv[++i]);
     } else if (arg.rfind("--set=", 0) == 0) {
       a.overrides.push_back(arg.substr(6));
     } else if (arg.rfind("--", 0) != 0 && a.scene.empty()) {
@@ -131,18 +133,18 @@ int run(const Args& args, Summary& summary, fs::path& out) {
 
   // 5. Output: fields (HDF5 + XDMF) and the time series (CSV).
   std::vector<int> tets;
-  for (const auto& t : model.mesh().tets) tets.insert(tets.end(), t.begin(), t.end());
+  for (const auto& t : model.mesh().tets)
+    tets.insert(tets.end(), t.begin(), t.end());
   TetFieldWriter fields(out, "fields", model.num_nodes(), tets);
-  CsvWriter series(out / "series.csv",
-                   {"time_s", "kinetic_energy", "external_work", "damping_work",
-                    "residual_ratio", "outer_radial_displacement_mid", "max_equivalent_strain",
-                    "shear_modulus_at_max_strain"});
+  CsvWriter series(out / "series.csv", {"time_s", "kinetic_energy", "external_work", "damping_work",
+                                        "residual_ratio", "outer_radial_displacement_mid",
+                                        "max_equivalent_strain", "shear_modulus_at_max_strain"});
   write_fields(fields, solver);
   double next_fields = setup.fields_every, next_series = 0;
   const auto record = [&](const SolidSolver& s) {
     const double t = s.state().time;
-    const bool due = setup.series_every > 0 ? t >= next_series - 1e-12 * dt
-                                            : s.state().step % 100 == 0;
+    const bool due =
+        setup.series_every > 0 ? t >= next_series - 1e-12 * dt : s.state().step % 100 == 0;
     if (due) {
       const Balance& b = s.balance();
       const auto e = model.element_fields(s.state().x, s.state().v);
@@ -203,7 +205,8 @@ int run(const Args& args, Summary& summary, fs::path& out) {
   write_fields(fields, solver);
 
   // 7. Results, effect shares, cost.
-  for (const auto& [key, value] : wall_results(solver)) summary.result(key, value);
+  for (const auto& [key, value] : wall_results(solver))
+    summary.result(key, value);
   const double wall = wall_now() - t_start;
   summary.set("steps", "solid", solver.state().step);
   for (const auto& e : solver.effects())
@@ -245,7 +248,8 @@ int main(int argc, char** argv) {
   }
   summary.set_wall_seconds(wall_now() - t0);
   summary.set("peak_memory_mb", "solid", peak_memory_mb());
-  if (status != 0) std::fprintf(stderr, "solid: error: %s\n", summary.yaml()["error"].as<std::string>().c_str());
+  if (status != 0)
+    std::fprintf(stderr, "solid: error: %s\n", summary.yaml()["error"].as<std::string>().c_str());
   if (!out.empty()) {
     std::error_code ec;
     fs::create_directories(out, ec);

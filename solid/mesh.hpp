@@ -41,15 +41,16 @@ TetMesh generate_tube(const TubeSpec& spec);
 /// @throws InputError for a missing file, a format it cannot read (version named), no tetrahedra.
 TetMesh read_gmsh(const std::filesystem::path& file);
 
-/// Writes Gmsh MSH 4.1 ASCII with the face sets as 2D physical groups and the volume as group "solid".
+/// Writes Gmsh MSH 4.1 ASCII with the face sets as 2D physical groups and the volume as group
+/// "solid".
 void write_gmsh(const std::filesystem::path& file, const TetMesh& mesh);
 
 /// Mesh quality, reported in the summary.
 struct MeshQuality {
-  double min_altitude = 0;         ///< cm, smallest vertex-to-opposite-face distance
-  double min_dihedral_deg = 0;     ///< smallest dihedral angle
-  double max_aspect_ratio = 0;     ///< longest edge / smallest altitude
-  double total_volume = 0;         ///< cm^3
+  double min_altitude = 0;      ///< cm, smallest vertex-to-opposite-face distance
+  double min_dihedral_deg = 0;  ///< smallest dihedral angle
+  double max_aspect_ratio = 0;  ///< longest edge / smallest altitude
+  double total_volume = 0;      ///< cm^3
 };
 
 /// Checks every tetrahedron: an inverted (negative volume) or degenerate (volume below 1e-12 of

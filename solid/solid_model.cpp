@@ -43,12 +43,14 @@ SolidModel::SolidModel(TetMesh mesh, WallMaterial material)
       ++count[t[a] + 1];
     }
   }
-  for (int i = 0; i < nn; ++i) count[i + 1] += count[i];
+  for (int i = 0; i < nn; ++i)
+    count[i + 1] += count[i];
   node_slot_start_ = count;
   node_slots_.resize(4 * static_cast<std::size_t>(ne));
   std::vector<int> fill(count.begin(), count.end() - 1);
   for (int e = 0; e < ne; ++e)  // ascending e: the summation order is fixed by the mesh alone
-    for (int a = 0; a < 4; ++a) node_slots_[fill[mesh_.tets[e][a]]++] = 4 * e + a;
+    for (int a = 0; a < 4; ++a)
+      node_slots_[fill[mesh_.tets[e][a]]++] = 4 * e + a;
   element_force_.assign(12 * static_cast<std::size_t>(ne), 0.0);
 }
 
@@ -102,10 +104,14 @@ void SolidModel::internal_forces(std::span<const double> x, std::span<const doub
     stats.eps_eq.resize(ne);
     stats.shear_modulus.resize(ne);
   }
-  if (table && damped) element_loop<true, true>(x, v, stats);
-  else if (table) element_loop<true, false>(x, v, stats);
-  else if (damped) element_loop<false, true>(x, v, stats);
-  else element_loop<false, false>(x, v, stats);
+  if (table && damped)
+    element_loop<true, true>(x, v, stats);
+  else if (table)
+    element_loop<true, false>(x, v, stats);
+  else if (damped)
+    element_loop<false, true>(x, v, stats);
+  else
+    element_loop<false, false>(x, v, stats);
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < nn; ++i) {
     double s[3] = {0, 0, 0};
@@ -129,13 +135,12 @@ SolidModel::ElementFields SolidModel::element_fields(std::span<const double> x,
 #pragma omp parallel for schedule(static)
   for (int e = 0; e < ne; ++e) {
     double g = material_.shear_modulus;
-    const auto r =
-        tet_response(corners(x, mesh_.tets[e]), corners(v, mesh_.tets[e]), ref_[e], nu, mu,
-                     [&](double eps) {
-                       bool clamped = false;
-                       if (material_.table) g = (*material_.table)(eps, clamped);
-                       return g;
-                     });
+    const auto r = tet_response(corners(x, mesh_.tets[e]), corners(v, mesh_.tets[e]), ref_[e], nu,
+                                mu, [&](double eps) {
+                                  bool clamped = false;
+                                  if (material_.table) g = (*material_.table)(eps, clamped);
+                                  return g;
+                                });
     out.von_mises[e] = von_mises(r.cauchy);
     out.eps_eq[e] = r.eps_eq;
     out.shear_modulus[e] = g;

@@ -57,7 +57,8 @@ class SolidModel {
 
  private:
   template <bool kTable, bool kDamped>
-  void element_loop(std::span<const double> x, std::span<const double> v, ElementStats& stats) const;
+  void element_loop(std::span<const double> x, std::span<const double> v,
+                    ElementStats& stats) const;
 
   TetMesh mesh_;
   WallMaterial material_;

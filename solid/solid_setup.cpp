@@ -95,7 +95,8 @@ SolidSetup read_solid_setup(const Scene& scene, const Node& root) {
   read_material(scene, solid.child("material"), s);
 
   if (auto solve = solid.optional_child("solve")) {
-    s.quasi_static = solve->choice("mode", {"dynamic", "quasi_static"}, "dynamic") == "quasi_static";
+    s.quasi_static =
+        solve->choice("mode", {"dynamic", "quasi_static"}, "dynamic") == "quasi_static";
     if (s.quasi_static) {
       RelaxationOptions& r = s.relaxation;
       r.ramp = solve->quantity("ramp", Dim::time, 0.0);

@@ -22,14 +22,17 @@ SolidSolver::SolidSolver(const SolidModel& model, std::vector<std::unique_ptr<So
     if (e->hooks() & kConstraint) constraint_effects_.push_back(e.get());
   }
   std::vector<double> ones(n, 1.0);
-  for (const auto* e : constraint_effects_) e->constrain(ones);
+  for (const auto* e : constraint_effects_)
+    e->constrain(ones);
   free_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) free_[i] = ones[i] != 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+    free_[i] = ones[i] != 0.0;
 }
 
 void SolidSolver::set_velocities(std::span<const double> v) {
   state_.v.assign(v.begin(), v.end());
-  for (const auto* e : constraint_effects_) e->impose(state_.x, state_.v, state_.time);
+  for (const auto* e : constraint_effects_)
+    e->impose(state_.x, state_.v, state_.time);
 }
 
 void SolidSolver::step(double load_factor) {
@@ -43,8 +46,8 @@ void SolidSolver::step(double load_factor) {
   if (stats_.min_J_element >= 0) {
     const auto& t = model_.mesh().tets[stats_.min_J_element];
     throw RunError(cat("solid: tetrahedron ", stats_.min_J_element + 1, " (nodes ", t[0] + 1, " ",
-                       t[1] + 1, " ", t[2] + 1, " ", t[3] + 1, ") inverted (det F = ",
-                       stats_.min_J, ") at t = ", state_.time, " s, step ", state_.step,
+                       t[1] + 1, " ", t[2] + 1, " ", t[3] + 1, ") inverted (det F = ", stats_.min_J,
+                       ") at t = ", state_.time, " s, step ", state_.step,
                        "; the load is too large for the mesh or the time step too long"));
   }
   std::fill(state_.f_ext.begin(), state_.f_ext.end(), 0.0);
@@ -52,8 +55,10 @@ void SolidSolver::step(double load_factor) {
     ScopedTimer timer(timers_, e->label());
     e->add_forces(state_, state_.time, load_factor, state_.f_ext);
   }
-  for (std::size_t i = 0; i < n; ++i) f_[i] = f_int_[i] + state_.f_ext[i];
-  for (const auto* e : constraint_effects_) e->constrain(f_);
+  for (std::size_t i = 0; i < n; ++i)
+    f_[i] = f_int_[i] + state_.f_ext[i];
+  for (const auto* e : constraint_effects_)
+    e->constrain(f_);
 
   // Central difference with mass-proportional damping c (Eq 2.47 with M a + c M v = f):
   // v(t + dt/2) = ((1 - c dt/2) v(t - dt/2) + dt f / m) / (1 + c dt/2).
@@ -77,7 +82,8 @@ void SolidSolver::step(double load_factor) {
       damp += c * m * v_mid * v_mid * dt_;
     }
   }
-  for (const auto* e : constraint_effects_) e->impose(state_.x, state_.v, state_.time + dt_);
+  for (const auto* e : constraint_effects_)
+    e->impose(state_.x, state_.v, state_.time + dt_);
   UROSIM_ASSERT(r2 == r2);
   if (!std::isfinite(r2) || !std::isfinite(ke))
     throw RunError(cat("solid: the solution is not finite at t = ", state_.time, " s, step ",

@@ -20,7 +20,8 @@ struct Balance {
 
 class SolidSolver {
  public:
-  SolidSolver(const SolidModel& model, std::vector<std::unique_ptr<SolidEffect>> effects, double dt);
+  SolidSolver(const SolidModel& model, std::vector<std::unique_ptr<SolidEffect>> effects,
+              double dt);
 
   /// One step t -> t + dt: internal and external forces at x(t), then v(t + dt/2), x(t + dt).
   /// `load_factor` scales every external load (the quasi-static ramp).
@@ -91,8 +92,8 @@ struct RelaxationOptions {
 struct RelaxationResult {
   bool converged = false;
   long steps = 0;
-  double residual_ratio = 0;  ///< |r| / |f_ext| at the end
-  double omega = 0;           ///< last estimate of the lowest participating mode (rad/s)
+  double residual_ratio = 0;      ///< |r| / |f_ext| at the end
+  double omega = 0;               ///< last estimate of the lowest participating mode (rad/s)
   double min_dt = 0, max_dt = 0;  ///< the fictitious steps taken (s)
 };
 

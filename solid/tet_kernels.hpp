@@ -20,7 +20,8 @@ struct TetReference {
 inline Mat3 edge_matrix(const std::array<const double*, 4>& p) {
   Mat3 d;
   for (int a = 0; a < 3; ++a)
-    for (int c = 0; c < 3; ++c) d(c, a) = p[a + 1][c] - p[0][c];
+    for (int c = 0; c < 3; ++c)
+      d(c, a) = p[a + 1][c] - p[0][c];
   return d;
 }
 
@@ -47,7 +48,7 @@ inline Mat3 cauchy_stress(const Mat3& F, const Mat3& D, double G, double nu, dou
   const double inv_j23 = 1.0 / j23;
   const Mat3 Ed = 0.5 * (F * F.transpose() * inv_j23 - Mat3::Identity());
   const double es = 0.5 * (j23 - 1.0);
-  const double two_g = 2.0 * G;                              // E / (1 + nu)
+  const double two_g = 2.0 * G;                                  // E / (1 + nu)
   const double three_k = two_g * (1.0 + nu) / (1.0 - 2.0 * nu);  // E / (1 - 2 nu)
   Mat3 T = two_g * Ed + 2.0 * mu_bar * D;
   T.diagonal().array() += three_k * es;
@@ -95,9 +96,9 @@ inline TetResponse tet_response(const std::array<const double*, 4>& x,
 /// `kStrain` computes Eq 3.24 (needed by a modulus table); otherwise eps_eq is left at 0.
 /// @post f[3 a + c] is component c of the force on node a; returns det F.
 template <bool kDamped, bool kStrain, typename ModulusFn>
-inline double tet_forces(const std::array<const double*, 4>& x, const std::array<const double*, 4>& v,
-                         const TetReference& ref, double nu, double mu_bar, ModulusFn&& modulus,
-                         double* f, double& eps_eq) {
+inline double tet_forces(const std::array<const double*, 4>& x,
+                         const std::array<const double*, 4>& v, const TetReference& ref, double nu,
+                         double mu_bar, ModulusFn&& modulus, double* f, double& eps_eq) {
   const Mat3 F = edge_matrix(x) * ref.dm_inv;
   Mat3 cof;
   cof.col(0) = F.col(1).cross(F.col(2));

@@ -45,7 +45,8 @@ WallFields wall_fields(const SolidSolver& solver) {
   const SolidState& s = solver.state();
   WallFields f;
   f.displacement.resize(s.x.size());
-  for (std::size_t i = 0; i < s.x.size(); ++i) f.displacement[i] = s.x[i] - model.mesh().x[i];
+  for (std::size_t i = 0; i < s.x.size(); ++i)
+    f.displacement[i] = s.x[i] - model.mesh().x[i];
   auto e = model.element_fields(s.x, s.v);
   f.von_mises = std::move(e.von_mises);
   f.equivalent_strain = std::move(e.eps_eq);

@@ -24,3 +24,6 @@ foreach(t study_math sweep_fake)
            -s ${CMAKE_CURRENT_SOURCE_DIR}/unit/tools -p test_${t}.py)
   set_tests_properties(tools_${t} PROPERTIES LABELS unit)
 endforeach()
+
+add_test(NAME clang_format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_format.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(clang_format PROPERTIES LABELS unit)

@@ -25,7 +25,7 @@ ExternalPressure::ExternalPressure(const Node& node, const SolidModel& model) {
     return;
   }
   const auto p0 = node.has("axis_point") ? node.quantities("axis_point", Dim::length, 3)
-                                          : std::vector<double>{0, 0, 0};
+                                         : std::vector<double>{0, 0, 0};
   const auto dir = node.has("axis_direction") ? node.quantities("axis_direction", Dim::none, 3)
                                               : std::vector<double>{0, 0, 1};
   const Vec3 a0(p0[0], p0[1], p0[2]);
@@ -46,9 +46,8 @@ ExternalPressure::ExternalPressure(const Node& node, const SolidModel& model) {
   nodes_.erase(std::unique(nodes_.begin(), nodes_.end()), nodes_.end());
   UROSIM_CHECK(!nodes_.empty(), node.path_of("sets"), ": the sets hold no nodes");
   // The thesis fixed the area per node (0.008 cm^2, L.1190); by default share the set's area.
-  const double area = node.has("area_per_node")
-                          ? node.quantity("area_per_node", Dim::area)
-                          : total_area / static_cast<double>(nodes_.size());
+  const double area = node.has("area_per_node") ? node.quantity("area_per_node", Dim::area)
+                                                : total_area / static_cast<double>(nodes_.size());
   UROSIM_CHECK(area > 0, node.path_of("area_per_node"),
                ": must be > 0 (or give face sets so the area can be shared out)");
   node.done();
@@ -70,12 +69,14 @@ void ExternalPressure::add_forces(const SolidState& state, double t, double load
       const Vec3 x0(&state.x[3 * tri[0]]), x1(&state.x[3 * tri[1]]), x2(&state.x[3 * tri[2]]);
       const Vec3 fn = third * (x1 - x0).cross(x2 - x0);
       for (int n : tri)
-        for (int c = 0; c < 3; ++c) f[3 * n + c] += fn[c];
+        for (int c = 0; c < 3; ++c)
+          f[3 * n + c] += fn[c];
     }
     return;
   }
   for (std::size_t k = 0; k < nodes_.size(); ++k)
-    for (int c = 0; c < 3; ++c) f[3 * nodes_[k] + c] += scale * node_force_[3 * k + c];
+    for (int c = 0; c < 3; ++c)
+      f[3 * nodes_[k] + c] += scale * node_force_[3 * k + c];
 }
 
 }  // namespace urosim::solid

@@ -8,7 +8,8 @@
 /// Usage:
 ///   - external_pressure: {sets: [outer], pressure: 2500 Ba}
 ///   - external_pressure: {sets: [outer], pressure: 2500 Ba, variant: radial_nodal_forces,
-///                         area_per_node: 0.008 cm2, axis_point: [0, 0, 0], axis_direction: [0, 0, 1]}
+///                         area_per_node: 0.008 cm2, axis_point: [0, 0, 0], axis_direction: [0, 0,
+///                         1]}
 ///   ramp: 0.01 s raises the load linearly from zero (default 0: applied at once).
 #include <array>
 #include <vector>

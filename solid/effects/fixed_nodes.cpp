@@ -18,14 +18,17 @@ FixedNodes::FixedNodes(const Node& node, const SolidModel& model) {
   node.done();
   for (const auto& s : sets)
     for (int n : find_node_set(model.mesh(), s, node.path_of("sets")))
-      for (char c : comps) dofs_.push_back(3 * n + (c - 'x'));
+      for (char c : comps)
+        dofs_.push_back(3 * n + (c - 'x'));
   std::sort(dofs_.begin(), dofs_.end());
   dofs_.erase(std::unique(dofs_.begin(), dofs_.end()), dofs_.end());
-  for (int d : dofs_) x0_.push_back(model.mesh().x[d]);
+  for (int d : dofs_)
+    x0_.push_back(model.mesh().x[d]);
 }
 
 void FixedNodes::constrain(std::span<double> per_node) const {
-  for (int d : dofs_) per_node[d] = 0.0;
+  for (int d : dofs_)
+    per_node[d] = 0.0;
 }
 
 void FixedNodes::impose(std::span<double> x, std::span<double> v, double) const {

@@ -18,7 +18,7 @@ class FixedNodes final : public SolidEffect {
   void impose(std::span<double> x, std::span<double> v, double t) const override;
 
  private:
-  std::vector<int> dofs_;  // 3 * node + component, sorted
+  std::vector<int> dofs_;   // 3 * node + component, sorted
   std::vector<double> x0_;  // reference value of each dof
 };
 

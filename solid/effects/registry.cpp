@@ -31,14 +31,16 @@ constexpr Entry kEffects[] = {
 template <typename Map>
 std::string set_names(const Map& sets) {
   std::string s;
-  for (const auto& [name, _] : sets) s += (s.empty() ? "" : ", ") + name;
+  for (const auto& [name, _] : sets)
+    s += (s.empty() ? "" : ", ") + name;
   return s.empty() ? "(none)" : s;
 }
 }  // namespace
 
 std::vector<std::string> solid_effect_names() {
   std::vector<std::string> names;
-  for (const auto& e : kEffects) names.emplace_back(e.name);
+  for (const auto& e : kEffects)
+    names.emplace_back(e.name);
   return names;
 }
 
@@ -49,10 +51,10 @@ std::unique_ptr<SolidEffect> make_solid_effect(const std::string& name, const No
   const auto names = solid_effect_names();
   const std::string near = did_you_mean(name, names);
   std::string list;
-  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+  for (const auto& n : names)
+    list += (list.empty() ? "" : ", ") + n;
   throw InputError(cat(node.path(), ": unknown solid effect '", name, "'",
-                       near.empty() ? "" : "; did you mean '" + near + "'?",
-                       "; accepted: ", list));
+                       near.empty() ? "" : "; did you mean '" + near + "'?", "; accepted: ", list));
 }
 
 const std::vector<int>& find_node_set(const TetMesh& mesh, const std::string& set,

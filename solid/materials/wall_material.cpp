@@ -118,7 +118,8 @@ double ShearModulusTable::max_modulus() const {
 double ShearModulusTable::max_modulus_up_to(double eps) const {
   bool clamped = false;
   double g = (*this)(eps, clamped);
-  for (std::size_t k = 0; k < eps_.size() && eps_[k] <= eps; ++k) g = std::max(g, g_[k]);
+  for (std::size_t k = 0; k < eps_.size() && eps_[k] <= eps; ++k)
+    g = std::max(g, g_[k]);
   return g;
 }
 

@@ -8,8 +8,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "support/axisymmetric_tube_1d.hpp"
 #include "integration/solid_run.hpp"
+#include "support/axisymmetric_tube_1d.hpp"
 
 namespace urosim::testing {
 namespace {
@@ -32,15 +32,15 @@ void run_lame_study(const Case& c, const std::string& tag) {
               "u_r(ro) 3D", "Lame", "error");
   for (const auto& l : c.levels) {
     const std::string name = tag + "_" + std::to_string(l.around);
-    const auto r = run_solid("configs/thick_tube_linear.yaml",
-                             {"solid.mesh.length=" + std::to_string(c.length_cm) + " cm",
-                              "solid.mesh.around=" + std::to_string(l.around),
-                              "solid.mesh.through=" + std::to_string(l.through),
-                              "solid.mesh.along=" + std::to_string(l.along),
-                              std::string("solid.effects.0.fixed_nodes.components=") +
-                                  (c.clamped ? "xyz" : "xy"),
-                              "solid.effects.2.external_pressure.pressure=1 Ba"},
-                             name);
+    const auto r = run_solid(
+        "configs/thick_tube_linear.yaml",
+        {"solid.mesh.length=" + std::to_string(c.length_cm) + " cm",
+         "solid.mesh.around=" + std::to_string(l.around),
+         "solid.mesh.through=" + std::to_string(l.through),
+         "solid.mesh.along=" + std::to_string(l.along),
+         std::string("solid.effects.0.fixed_nodes.components=") + (c.clamped ? "xyz" : "xy"),
+         "solid.effects.2.external_pressure.pressure=1 Ba"},
+        name);
     ASSERT_EQ(r.status, 0) << r.log;
     const double ri = r.quantity("solid.mesh.inner_radius", Dim::length);
     const double ro = r.quantity("solid.mesh.outer_radius", Dim::length);
@@ -75,8 +75,12 @@ TEST(LameTube, AxiallyFreeEndsMatchOpenEndedFormula) {
 TEST(LameTube, ClampedEndsMatchPlaneStrainAtMidLength) {
   run_lame_study({true, 8.0, kCoarse}, "lame_clamped");
 }
-TEST(LongLameTube, AxiallyFreeThesisTube) { run_lame_study({false, 8.0, kFine}, "lame_free_long"); }
-TEST(LongLameTube, ClampedThesisTube) { run_lame_study({true, 8.0, kFine}, "lame_clamped_long"); }
+TEST(LongLameTube, AxiallyFreeThesisTube) {
+  run_lame_study({false, 8.0, kFine}, "lame_free_long");
+}
+TEST(LongLameTube, ClampedThesisTube) {
+  run_lame_study({true, 8.0, kFine}, "lame_clamped_long");
+}
 
 }  // namespace
 }  // namespace urosim::testing

@@ -29,23 +29,31 @@ struct SolidRun {
     std::stringstream ss(path);
     std::string part;
     while (std::getline(ss, part, '.')) {
-      if (n.IsSequence()) n = n[std::stoi(part)];
-      else n = n[part];
+      if (n.IsSequence())
+        n = n[std::stoi(part)];
+      else
+        n = n[part];
     }
     return parse_quantity(n.as<std::string>(), dim, path);
   }
 };
 
-inline std::filesystem::path source_dir() { return UROSIM_SOURCE_DIR; }
-inline std::filesystem::path binary_dir() { return UROSIM_BINARY_DIR; }
+inline std::filesystem::path source_dir() {
+  return UROSIM_SOURCE_DIR;
+}
+inline std::filesystem::path binary_dir() {
+  return UROSIM_BINARY_DIR;
+}
 
 inline std::string shell_quote(const std::string& s) {
   std::string q = "'";
-  for (char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
+  for (char c : s)
+    q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
   return q + "'";
 }
 
-/// Runs `solid <scene> --out <binary>/test_out/<name> --set ...`; scene relative to the source tree.
+/// Runs `solid <scene> --out <binary>/test_out/<name> --set ...`; scene relative to the source
+/// tree.
 inline SolidRun run_solid(const std::string& scene, const std::vector<std::string>& sets,
                           const std::string& name) {
   SolidRun r;
@@ -55,7 +63,8 @@ inline SolidRun run_solid(const std::string& scene, const std::vector<std::strin
   std::string cmd = shell_quote((binary_dir() / "solid" / "solid").string()) + " " +
                     shell_quote((source_dir() / scene).string()) + " --out " +
                     shell_quote(r.out.string());
-  for (const auto& s : sets) cmd += " --set " + shell_quote(s);
+  for (const auto& s : sets)
+    cmd += " --set " + shell_quote(s);
   cmd += " 2> " + shell_quote((r.out / "log.txt").string());
   const int raw = std::system(cmd.c_str());
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;

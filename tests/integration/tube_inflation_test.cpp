@@ -32,7 +32,8 @@ reference::Tube1D tube_1d(const SolidRun& r, bool table) {
   t.outer_radius = r.quantity("solid.mesh.outer_radius", Dim::length);
   t.poisson = r.quantity("solid.material.poisson", Dim::none);
   if (table) {
-    const auto file = source_dir() / "configs" / r.scene["solid"]["material"]["table"].as<std::string>();
+    const auto file =
+        source_dir() / "configs" / r.scene["solid"]["material"]["table"].as<std::string>();
     const auto g = solid::ShearModulusTable::from_csv(file);
     t.table_strain = g.strains();
     t.table_shear_modulus = g.moduli();
@@ -49,11 +50,12 @@ void inflation_study(const std::string& scene, bool table, double tolerance) {
               "3D u/P", "1D u/P");
   std::vector<double> c3, c1;
   for (double p : {500.0, 1000.0, 2000.0, 3000.0}) {
-    const auto r = run_solid(
-        scene,
-        with(kCoarseTube, {"solid.effects.2.external_pressure.sets=[inner]",
-                           "solid.effects.2.external_pressure.pressure=" + std::to_string(p) + " Ba"}),
-        (table ? "inflate_nl_" : "inflate_lin_") + std::to_string(static_cast<int>(p)));
+    const auto r =
+        run_solid(scene,
+                  with(kCoarseTube,
+                       {"solid.effects.2.external_pressure.sets=[inner]",
+                        "solid.effects.2.external_pressure.pressure=" + std::to_string(p) + " Ba"}),
+                  (table ? "inflate_nl_" : "inflate_lin_") + std::to_string(static_cast<int>(p)));
     ASSERT_EQ(r.status, 0) << r.log;
     const auto tube = tube_1d(r, table);
     reference::TubeLoad load;
@@ -62,8 +64,8 @@ void inflation_study(const std::string& scene, bool table, double tolerance) {
     ASSERT_TRUE(ref.converged) << ref.failure;
     const double u = r.result("outer_radial_displacement_mid");
     const double err = std::abs(u / ref.u_outer - 1);
-    std::printf("%10.0f %14.6e %14.6e %8.3f%% %14.6e %14.6e\n", p, u, ref.u_outer, 100 * err,
-                u / p, ref.u_outer / p);
+    std::printf("%10.0f %14.6e %14.6e %8.3f%% %14.6e %14.6e\n", p, u, ref.u_outer, 100 * err, u / p,
+                ref.u_outer / p);
     EXPECT_LT(err, tolerance) << "at " << p << " Ba";
     c3.push_back(u / p);
     c1.push_back(ref.u_outer / p);
@@ -96,10 +98,13 @@ void print_external(const std::string& scene, bool table, const std::string& the
       continue;
     std::vector<double> v;
     std::stringstream ss(line);
-    for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
+    for (std::string cell; std::getline(ss, cell, ',');)
+      v.push_back(std::stod(cell));
     // Table 3.3 is force, pressure, u; Tables 3.1 and 3.4 start with the pressure.
-    if (thesis_csv.find("3_3") != std::string::npos) thesis[v[1]] = v[2];
-    else thesis[v[0]] = v.back();
+    if (thesis_csv.find("3_3") != std::string::npos)
+      thesis[v[1]] = v[2];
+    else
+      thesis[v[0]] = v.back();
   }
   std::printf("\n%s, external loads (thesis %s); u_r(ro) in cm, inward positive as the thesis\n",
               scene.c_str(), thesis_csv.c_str());
@@ -111,12 +116,14 @@ void print_external(const std::string& scene, bool table, const std::string& the
           "solid.mesh.around=32", "solid.mesh.through=3", "solid.mesh.along=80",
           "solid.effects.2.external_pressure.pressure=" + std::to_string(p) + " Ba",
           "solid.effects.2.external_pressure.variant=" + variant};
-      if (variant != "follower") sets.push_back("solid.effects.2.external_pressure.area_per_node=0.008 cm2");
-      const auto r = run_solid(scene, sets,
-                               "external_" + std::to_string(static_cast<int>(p)) + "_" + variant +
-                                   (table ? "_nl" : ""));
-      const std::string u3 = r.status == 0 ? std::to_string(-r.result("outer_radial_displacement_mid"))
-                                           : std::string("failed");
+      if (variant != "follower")
+        sets.push_back("solid.effects.2.external_pressure.area_per_node=0.008 cm2");
+      const auto r = run_solid(
+          scene, sets,
+          "external_" + std::to_string(static_cast<int>(p)) + "_" + variant + (table ? "_nl" : ""));
+      const std::string u3 = r.status == 0
+                                 ? std::to_string(-r.result("outer_radial_displacement_mid"))
+                                 : std::string("failed");
       const auto tube = tube_1d(scene_only(scene), table);
       reference::TubeLoad follow, dead;
       follow.outer_pressure = dead.outer_pressure = p;
@@ -127,8 +134,10 @@ void print_external(const std::string& scene, bool table, const std::string& the
       std::printf("%8.0f %10s %11s %11.5f %11.5f %11.5f %11.5f %10.5f\n", p,
                   variant == "follower" ? "follower" : "per-node", u3.c_str(),
                   f1.converged ? -f1.u_outer : NAN, d1.converged ? -d1.u_outer : NAN,
-                  -reference::lame_open_ended(tube.inner_radius, tube.outer_radius, E, tube.poisson, 0, p, tube.outer_radius),
-                  -reference::lame_plane_strain(tube.inner_radius, tube.outer_radius, E, tube.poisson, 0, p, tube.outer_radius),
+                  -reference::lame_open_ended(tube.inner_radius, tube.outer_radius, E, tube.poisson,
+                                              0, p, tube.outer_radius),
+                  -reference::lame_plane_strain(tube.inner_radius, tube.outer_radius, E,
+                                                tube.poisson, 0, p, tube.outer_radius),
                   u_thesis);
     }
   }
@@ -139,10 +148,12 @@ TEST(LongTubeReport, ThesisExternalLoadsLinear) {
 }
 
 TEST(LongTubeReport, ThesisExternalLoadsNonlinear) {
-  print_external("configs/thick_tube_nonlinear.yaml", true, "table_3_4_tube_nonlinear_computed.csv");
+  print_external("configs/thick_tube_nonlinear.yaml", true,
+                 "table_3_4_tube_nonlinear_computed.csv");
   // The thesis's iterative method (3.3.3) on the same table, beside Table 3.4.
   const auto tube = tube_1d(scene_only("configs/thick_tube_nonlinear.yaml"), true);
-  std::printf("\nThesis iterative method (3.3.3), outer radial displacement (cm, inward positive)\n");
+  std::printf(
+      "\nThesis iterative method (3.3.3), outer radial displacement (cm, inward positive)\n");
   for (double p : {2500.0, 6250.0, 11250.0, 15000.0}) {
     const auto it = reference::thesis_iterative_method(
         tube.inner_radius, tube.outer_radius, tube.poisson,
