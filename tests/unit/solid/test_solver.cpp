@@ -111,7 +111,8 @@ TEST(SolidSolverRelaxation, AgreesWithLongDampedRun) {
   const std::vector<std::string> loads = {"fixed_nodes: {sets: [end_lo, end_hi]}",
                                           "external_pressure: {sets: [outer], pressure: 1000 Ba}"};
   const SolidModel relaxed_model(small_tube(), linear_wall(0.0));
-  SolidSolver dr(relaxed_model, effects(relaxed_model, loads), 0.9 * relaxed_model.stable_time_step());
+  SolidSolver dr(relaxed_model, effects(relaxed_model, loads),
+                 0.9 * relaxed_model.stable_time_step());
   RelaxationOptions o;
   o.ramp = 2e-3;
   const RelaxationResult r = relax(dr, o, {});
@@ -123,7 +124,8 @@ TEST(SolidSolverRelaxation, AgreesWithLongDampedRun) {
   SolidSolver damped(damped_model, effects(damped_model, loads),
                      0.9 * damped_model.stable_time_step());
   const long steps = static_cast<long>(0.4 / damped.dt());
-  for (long k = 0; k < steps; ++k) damped.step();
+  for (long k = 0; k < steps; ++k)
+    damped.step();
   const double u_long = outer_radial_displacement_mid(damped_model.mesh(), damped.state().x).mean;
   std::printf("dynamic relaxation %.8e cm in %ld steps; damped run %.8e cm in %ld steps\n", u_dr,
               r.steps, u_long, steps);
@@ -141,11 +143,13 @@ TEST(SolidSolverDeterminism, OneAndTwoThreadsAgree) {
     omp_set_num_threads(threads);
     const SolidModel model(small_tube(), linear_wall(0.5));
     SolidSolver s(model, effects(model, loads), 0.9 * model.stable_time_step());
-    for (int k = 0; k < 300; ++k) s.step();
+    for (int k = 0; k < 300; ++k)
+      s.step();
     x.push_back(s.state().x);
   }
   double worst = 0;
-  for (std::size_t i = 0; i < x[0].size(); ++i) worst = std::max(worst, std::abs(x[0][i] - x[1][i]));
+  for (std::size_t i = 0; i < x[0].size(); ++i)
+    worst = std::max(worst, std::abs(x[0][i] - x[1][i]));
   EXPECT_LT(worst, 1e-12);
 }
 
@@ -154,16 +158,20 @@ TEST(SolidSolverDeterminism, OneAndTwoThreadsAgree) {
 TEST(SolidSolverState, SaveAndRestoreIsExact) {
   omp_set_num_threads(1);
   const SolidModel model(small_tube(), linear_wall(0.5));
-  SolidSolver s(model, effects(model, {"fixed_nodes: {sets: [end_lo]}",
-                                       "external_pressure: {sets: [outer], pressure: 2000 Ba}"}),
+  SolidSolver s(model,
+                effects(model, {"fixed_nodes: {sets: [end_lo]}",
+                                "external_pressure: {sets: [outer], pressure: 2000 Ba}"}),
                 0.9 * model.stable_time_step());
-  for (int k = 0; k < 50; ++k) s.step();
+  for (int k = 0; k < 50; ++k)
+    s.step();
   const SolidState saved = s.state();
-  for (int k = 0; k < 50; ++k) s.step();
+  for (int k = 0; k < 50; ++k)
+    s.step();
   const SolidState first = s.state();
   s.restore(saved);
   EXPECT_EQ(s.state(), saved);
-  for (int k = 0; k < 50; ++k) s.step();
+  for (int k = 0; k < 50; ++k)
+    s.step();
   EXPECT_EQ(s.state(), first);
 }
 

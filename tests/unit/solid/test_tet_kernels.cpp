@@ -394,9 +394,11 @@ TEST(TetKernelFastPath, CofactorFormEqualsReferencePath) {
     const double J = mu != 0 ? tet_forces<true, true>(xp, vp, ref, 0.35, mu, modulus, f, eps)
                              : tet_forces<false, true>(xp, vp, ref, 0.35, mu, modulus, f, eps);
     double scale = 0;
-    for (int a = 0; a < 4; ++a) scale = std::max(scale, slow.force[a].norm());
     for (int a = 0; a < 4; ++a)
-      for (int c = 0; c < 3; ++c) EXPECT_NEAR(f[3 * a + c], slow.force[a][c], 1e-12 * scale);
+      scale = std::max(scale, slow.force[a].norm());
+    for (int a = 0; a < 4; ++a)
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(f[3 * a + c], slow.force[a][c], 1e-12 * scale);
     EXPECT_NEAR(J, slow.J, 1e-14);
     EXPECT_NEAR(eps, slow.eps_eq, 1e-14);
   }
