@@ -187,6 +187,11 @@ int run(const Args& args, Summary& summary, fs::path& out) {
     summary.set("solve", "lowest_mode_rad_per_s", r.omega);
     summary.set("solve", "fictitious_dt_min", r.min_dt);
     summary.set("solve", "fictitious_dt_max", r.max_dt);
+    if (r.stagnated)
+      throw RunError(cat(
+          "solid: dynamic relaxation stagnated after ", r.steps, " steps at an out-of-balance of ",
+          r.residual_ratio, " of the external force, above solid.solve.force_tolerance = ",
+          setup.relaxation.force_tolerance, " (round-off floor); raise force_tolerance"));
     if (!r.converged)
       throw RunError(cat("solid: dynamic relaxation did not converge in ", r.steps,
                          " steps (out-of-balance ", r.residual_ratio,
@@ -194,8 +199,9 @@ int run(const Args& args, Summary& summary, fs::path& out) {
   } else {
     const long steps = static_cast<long>(std::ceil(setup.end_time / dt - 1e-9));
     Progress progress(setup.end_time, "t");
+    const double ramp = setup.relaxation.ramp;
     for (long k = 0; k < steps; ++k) {
-      solver.step();
+      solver.step(ramp > 0 ? std::min(1.0, (solver.state().time + dt) / ramp) : 1.0);
       record(solver);
       progress.update(solver.state().time, solver.state().step);
     }

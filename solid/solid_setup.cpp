@@ -95,22 +95,24 @@ SolidSetup read_solid_setup(const Scene& scene, const Node& root) {
   read_material(scene, solid.child("material"), s);
 
   if (auto solve = solid.optional_child("solve")) {
+    // The relaxation keys are read in both modes, so that one --set of `mode` switches a scene
+    // between them; in a dynamic run `ramp` ramps the loads and the tolerances are unused.
     s.quasi_static =
         solve->choice("mode", {"dynamic", "quasi_static"}, "dynamic") == "quasi_static";
-    if (s.quasi_static) {
-      RelaxationOptions& r = s.relaxation;
-      r.ramp = solve->quantity("ramp", Dim::time, 0.0);
-      r.adaptive_dt = !s.dt.has_value();
-      r.safety = s.safety;
-      r.force_tolerance = solve->quantity("force_tolerance", Dim::none, r.force_tolerance);
-      r.kinetic_tolerance = solve->quantity("kinetic_tolerance", Dim::none, r.kinetic_tolerance);
-      r.max_steps = solve->integer("max_steps", r.max_steps);
-      r.estimate_every = static_cast<int>(solve->integer("estimate_every", r.estimate_every));
-      UROSIM_CHECK(r.max_steps > 0 && r.estimate_every > 0, solve->path(),
-                   ": max_steps and estimate_every must be > 0");
-    } else {
-      s.mass_damping = solve->quantity("mass_damping", Dim::frequency, 0.0);
-    }
+    RelaxationOptions& r = s.relaxation;
+    r.ramp = solve->quantity("ramp", Dim::time, 0.0);
+    UROSIM_CHECK(r.ramp >= 0, solve->path_of("ramp"), ": must be >= 0 s");
+    r.adaptive_dt = !s.dt.has_value();
+    r.safety = s.safety;
+    r.force_tolerance = solve->quantity("force_tolerance", Dim::none, r.force_tolerance);
+    r.kinetic_tolerance = solve->quantity("kinetic_tolerance", Dim::none, r.kinetic_tolerance);
+    r.max_steps = solve->integer("max_steps", r.max_steps);
+    r.estimate_every = static_cast<int>(solve->integer("estimate_every", r.estimate_every));
+    UROSIM_CHECK(r.max_steps > 0 && r.estimate_every > 0, solve->path(),
+                 ": max_steps and estimate_every must be > 0");
+    s.mass_damping = solve->quantity("mass_damping", Dim::frequency, 0.0);
+    UROSIM_CHECK(!s.quasi_static || s.mass_damping == 0, solve->path_of("mass_damping"),
+                 ": dynamic relaxation estimates its own damping; remove it or use mode: dynamic");
     solve->done();
   }
   UROSIM_CHECK(s.quasi_static || s.end_time > 0, time.path_of("end"),

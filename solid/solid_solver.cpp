@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 
 #include "common/error.hpp"
 
@@ -125,6 +126,10 @@ RelaxationResult relax(SolidSolver& solver, const RelaxationOptions& o,
   const SolidModel& model = solver.model();
   const bool adaptive = o.adaptive_dt && model.material().table.has_value();
   r.min_dt = r.max_dt = solver.dt();
+  // Stagnation: over a window of steps after the ramp, the best out-of-balance ratio must fall by
+  // half; if it does not, the tolerance lies below what round-off allows and more steps are waste.
+  constexpr long kWindow = 20000;
+  double best = std::numeric_limits<double>::max(), best_at_window_start = best;
   for (long k = 0; k < o.max_steps; ++k) {
     const double t = solver.state().time;
     const double load = o.ramp > 0 ? std::min(1.0, (t + solver.dt()) / o.ramp) : 1.0;
@@ -153,6 +158,16 @@ RelaxationResult relax(SolidSolver& solver, const RelaxationOptions& o,
         b.kinetic_energy <= o.kinetic_tolerance * std::max(work, 1e-300)) {
       r.converged = true;
       break;
+    }
+    if (load >= 1.0) {
+      best = std::min(best, r.residual_ratio);
+      if (k % kWindow == 0) {
+        if (best > 0.5 * best_at_window_start) {
+          r.stagnated = true;
+          break;
+        }
+        best_at_window_start = best;
+      }
     }
   }
   return r;

@@ -91,6 +91,7 @@ struct RelaxationOptions {
 
 struct RelaxationResult {
   bool converged = false;
+  bool stagnated = false;  ///< the out-of-balance force stopped falling (round-off floor)
   long steps = 0;
   double residual_ratio = 0;      ///< |r| / |f_ext| at the end
   double omega = 0;               ///< last estimate of the lowest participating mode (rad/s)
