@@ -58,8 +58,10 @@ void SolidSolver::step(double load_factor) {
   }
   for (std::size_t i = 0; i < n; ++i)
     f_[i] = f_int_[i] + state_.f_ext[i];
-  for (const auto* e : constraint_effects_)
+  for (const auto* e : constraint_effects_) {
+    ScopedTimer timer(timers_, e->label());
     e->constrain(f_);
+  }
 
   // Central difference with mass-proportional damping c (Eq 2.47 with M a + c M v = f):
   // v(t + dt/2) = ((1 - c dt/2) v(t - dt/2) + dt f / m) / (1 + c dt/2).
@@ -83,9 +85,10 @@ void SolidSolver::step(double load_factor) {
       damp += c * m * v_mid * v_mid * dt_;
     }
   }
-  for (const auto* e : constraint_effects_)
+  for (const auto* e : constraint_effects_) {
+    ScopedTimer timer(timers_, e->label());
     e->impose(state_.x, state_.v, state_.time + dt_);
-  UROSIM_ASSERT(r2 == r2);
+  }
   if (!std::isfinite(r2) || !std::isfinite(ke))
     throw RunError(cat("solid: the solution is not finite at t = ", state_.time, " s, step ",
                        state_.step, "; the time step is too long for the loads or damping"));

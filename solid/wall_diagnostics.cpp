@@ -21,7 +21,13 @@ RadialDisplacement outer_radial_displacement_mid(const TetMesh& mesh, std::span<
       hi[c] = std::max(hi[c], mesh.x[3 * i + c]);
     }
   const double cx = 0.5 * (lo[0] + hi[0]), cy = 0.5 * (lo[1] + hi[1]);
-  const double zmid = 0.5 * (lo[2] + hi[2]), half_band = 0.05 * (hi[2] - lo[2]);
+  const double zmid = 0.5 * (lo[2] + hi[2]);
+  // The middle 10% of the length; on a mesh too coarse to have a node layer there, the layer
+  // nearest to mid-length.
+  double nearest = std::numeric_limits<double>::max();
+  for (int n : it->second)
+    nearest = std::min(nearest, std::abs(mesh.x[3 * n + 2] - zmid));
+  const double half_band = std::max(0.05 * (hi[2] - lo[2]), nearest);
   r.min = std::numeric_limits<double>::max();
   r.max = -r.min;
   double sum = 0;

@@ -8,8 +8,9 @@
 
 namespace urosim::solid {
 
-/// Radial displacement of the outer surface in the middle 10% of the length, about the axis
-/// along z through the centre of the mesh's bounding box (the generated tube's axis).
+/// Radial displacement of the outer surface in the middle 10% of the length (or the node layer
+/// nearest to mid-length when none lies there), about the axis along z through the centre of the
+/// mesh's bounding box (the generated tube's axis).
 struct RadialDisplacement {
   double mean = 0, min = 0, max = 0;  ///< cm; negative is inward
   int nodes = 0;
