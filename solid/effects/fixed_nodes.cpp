@@ -1,27 +1,12 @@
 #include "solid/effects/fixed_nodes.hpp"
 
-#include <algorithm>
-
-#include "common/error.hpp"
-#include "solid/effects/registry.hpp"
+#include "solid/effects/node_dofs.hpp"
 
 namespace urosim::solid {
 
-FixedNodes::FixedNodes(const Node& node, const SolidModel& model) {
-  const auto sets = node.texts("sets");
-  UROSIM_CHECK(!sets.empty(), node.path_of("sets"), ": name at least one node set");
-  std::string comps = node.text("components", "xyz");
-  if (comps == "all") comps = "xyz";
-  UROSIM_CHECK(!comps.empty() && comps.find_first_not_of("xyz") == std::string::npos,
-               node.path_of("components"), ": '", comps,
-               "' is not a set of components; accepted: all, or letters of xyz (x, y, z, xy, ...)");
+FixedNodes::FixedNodes(const Node& node, const SolidModel& model)
+    : dofs_(read_node_dofs(node, model, "xyz")) {
   node.done();
-  for (const auto& s : sets)
-    for (int n : find_node_set(model.mesh(), s, node.path_of("sets")))
-      for (char c : comps)
-        dofs_.push_back(3 * n + (c - 'x'));
-  std::sort(dofs_.begin(), dofs_.end());
-  dofs_.erase(std::unique(dofs_.begin(), dofs_.end()), dofs_.end());
   for (int d : dofs_)
     x0_.push_back(model.mesh().x[d]);
 }
