@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# urosim benchmarks (see tests/bench/README.md). Called by `./run bench [NAME]`.
+#   tests/bench/run_bench.sh BUILD_DIR [NAME]   NAME empty = every benchmark
+# Tables are printed and written to out/bench/<NAME>.md and .csv (out/ is git-ignored).
+# Extra arguments after NAME go to the benchmark (solid: --quick, --meshes 0,1, --no-peer, --reps N).
+set -euo pipefail
+HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+ROOT="$(cd "$HERE/../.." && pwd)"
+PY=/usr/bin/python3
+OUT="${UROSIM_BENCH_OUT:-$ROOT/out/bench}"
+NAMES=(solid)
+
+[ $# -ge 1 ] || { echo "usage: run_bench.sh BUILD_DIR [NAME]; names: ${NAMES[*]}" >&2; exit 2; }
+BUILD="$(cd "$1" 2>/dev/null && pwd)" || { echo "run_bench: build dir '$1' not found" >&2; exit 2; }
+NAME="${2:-}"
+EXTRA=("${@:3}")
+
+# Peers used only by benchmarks (never installed by ./run test): Debian packages.
+install_peers() {
+  local missing=() p
+  for p in "$@"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "run_bench: installing ${missing[*]}" >&2
+  local sudo=""; [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  if ! { $sudo apt-get update -qq &&
+         DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends \
+           "${missing[@]}" >&2; }; then
+    echo "run_bench: could not install ${missing[*]}; peer figures will be missing" >&2
+  fi
+}
+
+bench_solid() {
+  [ -x "$BUILD/solid/solid" ] || { echo "run_bench: $BUILD/solid/solid missing; build: cmake --build $BUILD --target solid" >&2; exit 2; }
+  # CalculiX peer: ccx, and gmsh for its mesh.
+  install_peers calculix-ccx gmsh
+  mkdir -p "$OUT"
+  "$PY" "$HERE/solid_bench.py" --build "$BUILD" --out "$OUT" "${EXTRA[@]}"
+}
+
+case "$NAME" in
+  "") for n in "${NAMES[@]}"; do "bench_$n"; done ;;
+  solid) bench_solid ;;
+  *) echo "run_bench: unknown benchmark '$NAME'; accepted: ${NAMES[*]} (or none for all)" >&2; exit 2 ;;
+esac
