@@ -60,7 +60,8 @@ TARGET_NS = 200.0  # ns per element-step on one core
 PEER_MESHES = [('coarse', 1000), ('fine', 500)]
 PEER_INC_FRACTION = 0.9  # RESULTS.md: ccx takes ~0.9 N increments, the script divides by N
 # RESULTS.md's corrected ns per element-increment (2026-12-13 14:27-14:55 UTC, peers run one at a
-# time on this machine), printed beside this run's, which shares the machine with whatever runs now.
+# time, on a KVM guest with an Intel Xeon family 6 model 167), printed beside this run's; the guest
+# this runs on may have another CPU (see the cpu in the table header).
 PEER_RECORDED = {'coarse': 2441.0, 'fine': 3682.0}
 
 
@@ -89,6 +90,16 @@ def mesh_for(target):
             if best is None or score < best[0]:
                 best = (score, (a, t, along))
     return best[1]
+
+
+def cpu_model():
+    try:
+        for line in open('/proc/cpuinfo'):
+            if line.startswith('model name'):
+                return line.split(':', 1)[1].strip()
+    except OSError:
+        pass
+    return 'unknown cpu'
 
 
 def loadavg():
@@ -219,10 +230,13 @@ def run_peer(script, mesh, ninc, rundir, log):
     t0 = time.time()
     p = subprocess.run(['bash', script, str(mesh), str(ninc), '1'], stdout=subprocess.PIPE,
                        stderr=subprocess.STDOUT, text=True, env=env)
+    os.makedirs(rundir, exist_ok=True)
     if p.returncode != 0:
         log('  peer failed (exit %d):\n%s' % (p.returncode, p.stdout[-1500:]))
         return None
     text = p.stdout
+    with open(os.path.join(rundir, 'calculix_%s.log' % mesh), 'w') as f:
+        f.write(text)
     fig = {}
     for line in text.splitlines():
         if line.startswith('RESULT '):
@@ -381,7 +395,7 @@ def tables(rows, peers, pairs, info):
                    'linear so the ratio is load-free); ours at 1 Ba.')
         out.append('')
         head = ['code', 'tets', 'nodes', 'ns/elem-step (inc) 1 thr', 'printed by script',
-                'RESULTS.md (quiet)', 'ours internal forces', 'Lame err clamped', 'Lame err free', 'ccx / ours (ns)']
+                'RESULTS.md (Intel Xeon guest)', 'ours internal forces', 'Lame err clamped', 'Lame err free', 'ccx / ours (ns)']
         out.append('| ' + ' | '.join(head) + ' |')
         out.append('|' + '---|' * len(head))
         for p, r in pairs:
@@ -528,7 +542,7 @@ def main():
             'reps': args.reps, 'lame_threads': lame_threads,
             'when': time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime(t_start)) +
                     ', %.0f min' % ((time.time() - t_start) / 60),
-            'load': 'other work used %.2f of the %d cores on average during our Table 4.1 runs, '
+            'load': 'cpu %s; ' % cpu_model() + 'other work used %.2f of the %d cores on average during our Table 4.1 runs, '
                     '%.2f during the CalculiX part and %.2f over the whole bench (busy CPU time '
                     'from /proc/stat less this bench\'s own); load average (1, 5, 15 min) %s at '
                     'the start, %s after our runs, %s at the end'
