@@ -111,7 +111,9 @@ int run(const Args& args, Summary& summary, fs::path& out) {
 
   // 4. The stable time step (errata: P-wave speed, smallest altitude, damping included).
   const double c_mass = setup.quasi_static ? 0.0 : setup.mass_damping;
-  const double limit = model.stable_time_step(c_mass);
+  double limit = model.stable_time_step(c_mass);
+  for (const auto& e : effects)
+    limit = std::min(limit, e->stable_time_step());
   const double dt = setup.dt.value_or(setup.safety * limit);
   UROSIM_CHECK(dt <= limit, "time.solid_dt: ", dt, " s is above the stable limit ", limit,
                " s of this mesh and material (smallest altitude ", model.min_altitude(),
@@ -212,6 +214,11 @@ int run(const Args& args, Summary& summary, fs::path& out) {
 
   // 7. Results, effect shares, cost.
   for (const auto& [key, value] : wall_results(solver))
+    summary.result(key, value);
+  std::map<std::string, double> effect_results;
+  for (const auto& e : solver.effects())
+    e->results(effect_results);
+  for (const auto& [key, value] : effect_results)
     summary.result(key, value);
   const double wall = wall_now() - t_start;
   summary.set("steps", "solid", solver.state().step);

@@ -8,6 +8,18 @@
 
 namespace urosim::solid {
 
+/// One cross-section of a swept mesh (the ureter, the tube): the node ring that the section-based
+/// effects (contraction, intra-abdominal pressure) and diagnostics act on.
+struct MeshRing {
+  double arc_length = 0;            ///< cm along the centre line (the tube: z)
+  std::array<double, 3> centre{};   ///< the centre line's point in the reference state, cm
+  std::array<double, 3> tangent{};  ///< unit centre-line tangent, towards increasing arc length
+  std::vector<int> nodes;           ///< every node of the section, sorted
+  std::vector<int> outer;           ///< its outer-surface nodes, counter-clockwise about tangent
+  std::vector<int> lumen;           ///< its lumen nodes, counter-clockwise; lumen[j] of every ring
+                                    ///< is the same column j of the structured lumen grid
+};
+
 struct TetMesh {
   std::vector<double> x;                 ///< reference positions, 3 per node (cm)
   std::vector<std::array<int, 4>> tets;  ///< node indices; positive volume (right-handed)
@@ -15,6 +27,9 @@ struct TetMesh {
   std::map<std::string, std::vector<int>> node_sets;
   /// Named boundary face sets; each triangle ordered so that its normal points out of the solid.
   std::map<std::string, std::vector<std::array<int, 3>>> face_sets;
+  /// Cross-sections in order of arc length; empty for a mesh without sections (a Gmsh file
+  /// without ring_NNNN node sets).
+  std::vector<MeshRing> rings;
 
   int num_nodes() const { return static_cast<int>(x.size() / 3); }
   int num_tets() const { return static_cast<int>(tets.size()); }

@@ -52,7 +52,7 @@ void SolidSolver::step(double load_factor) {
                        "; the load is too large for the mesh or the time step too long"));
   }
   std::fill(state_.f_ext.begin(), state_.f_ext.end(), 0.0);
-  for (const auto* e : force_effects_) {
+  for (auto* e : force_effects_) {
     ScopedTimer timer(timers_, e->label());
     e->add_forces(state_, state_.time, load_factor, state_.f_ext);
   }

@@ -56,7 +56,8 @@ class SolidSolver {
  private:
   const SolidModel& model_;
   std::vector<std::unique_ptr<SolidEffect>> effects_;
-  std::vector<const SolidEffect*> force_effects_, constraint_effects_;  // per hook, built once
+  std::vector<SolidEffect*> force_effects_;  // per hook, built once
+  std::vector<const SolidEffect*> constraint_effects_;
   double dt_;
   SolidState state_;
   std::vector<double> f_int_, f_;

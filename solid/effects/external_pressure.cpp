@@ -61,7 +61,7 @@ ExternalPressure::ExternalPressure(const Node& node, const SolidModel& model) {
 }
 
 void ExternalPressure::add_forces(const SolidState& state, double t, double load_factor,
-                                  std::span<double> f) const {
+                                  std::span<double> f) {
   const double scale = load_factor * (ramp_ > 0 ? std::min(1.0, t / ramp_) : 1.0);
   if (follower_) {
     const double third = -pressure_ * scale / 6.0;  // area vector is half the cross product

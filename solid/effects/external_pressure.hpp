@@ -24,7 +24,7 @@ class ExternalPressure final : public SolidEffect {
   std::string label() const override { return "external_pressure"; }
   unsigned hooks() const override { return kExternalForce; }
   void add_forces(const SolidState& state, double t, double load_factor,
-                  std::span<double> f) const override;
+                  std::span<double> f) override;
 
   double pressure() const { return pressure_; }
 

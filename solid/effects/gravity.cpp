@@ -8,7 +8,7 @@ Gravity::Gravity(const Node& node, const SolidModel& model) : mass_(model.mass()
   node.done();
 }
 
-void Gravity::add_forces(const SolidState&, double, double load_factor, std::span<double> f) const {
+void Gravity::add_forces(const SolidState&, double, double load_factor, std::span<double> f) {
   for (std::size_t i = 0; i < mass_.size(); ++i)
     for (int c = 0; c < 3; ++c)
       f[3 * i + c] += load_factor * mass_[i] * g_[c];

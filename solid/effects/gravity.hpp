@@ -15,7 +15,7 @@ class Gravity final : public SolidEffect {
   std::string label() const override { return "gravity"; }
   unsigned hooks() const override { return kExternalForce; }
   void add_forces(const SolidState& state, double t, double load_factor,
-                  std::span<double> f) const override;
+                  std::span<double> f) override;
 
  private:
   std::array<double, 3> g_;
