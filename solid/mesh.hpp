@@ -47,17 +47,27 @@ struct TubeSpec {
 
 /// Structured hexahedra in (theta, r, z), each split into 6 tetrahedra consistently (Kuhn), so
 /// faces match across elements. Sets: node and face sets "inner", "outer", "end_lo" (z = 0),
-/// "end_hi" (z = length); node set "all".
+/// "end_hi" (z = length); node set "all"; rings: one per z layer (arc length z, lumen inner).
 TetMesh generate_tube(const TubeSpec& spec);
 
 /// Reads Gmsh MSH 4.1 (ASCII or binary): 3D elements of type 4 (tetrahedra) are the mesh; physical
 /// groups become sets: a 2D physical group -> face set and node set of that name (faces
 /// oriented outward from their tetrahedron), a 3D or 0D/1D group -> node set.
-/// @throws InputError for a missing file, a format it cannot read (version named), no tetrahedra.
+/// Node sets "ring_NNNN" (any group, ordered by their number) become `rings` instead: nodes the
+/// set; centre the mean of its nodes' positions (the centre line's point only where the section
+/// is symmetric about it, as the star sampled at a multiple of its tips); arc_length the
+/// cumulative distance between centres from 0 at the first ring (a chord sum: an offset segment's
+/// start and a curve's arc are not kept); tangent from the neighbouring centres (one-sided at the
+/// ends); lumen ("lumen", else "inner") and outer ("outer") the ring's nodes in those node sets,
+/// counter-clockwise about the tangent, starting on each ring nearest the direction carried over
+/// from ring 0's lowest lumen node (so lumen[j] is one column along a swept mesh).
+/// @throws InputError for a missing file, a format it cannot read (version named), no tetrahedra,
+///   a single ring set, or two rings with the same centre.
 TetMesh read_gmsh(const std::filesystem::path& file);
 
-/// Writes Gmsh MSH 4.1 ASCII with the face sets as 2D physical groups and the volume as group
-/// "solid".
+/// Writes Gmsh MSH 4.1 ASCII with the face sets as 2D physical groups, the volume as group
+/// "solid" and each ring k as a 0D group "ring_%04d" of point elements (one 0D entity per ring at
+/// its centre); other node sets are not written.
 void write_gmsh(const std::filesystem::path& file, const TetMesh& mesh);
 
 /// Mesh quality, reported in the summary.

@@ -3,12 +3,16 @@
 #include <algorithm>
 #include <bit>
 #include <charconv>
+#include <cmath>
 #include <concepts>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <numbers>
+#include <string_view>
 #include <unordered_map>
 
 #include "common/error.hpp"
@@ -358,6 +362,150 @@ std::string no_tets_message(const MshState& st, const std::string& file) {
              " accepted: a volume mesh of 4-node tetrahedra (Gmsh: Mesh > 3D, element order 1)");
 }
 
+// Section rings travel as node sets "ring_0000", "ring_0001", ... (0D physical groups of point
+// elements): plain Gmsh, so a file edited in Gmsh keeps them. The number orders them.
+std::string ring_name(size_t k) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "ring_%04zu", k);
+  return buf;
+}
+
+/// The number of a "ring_NNNN" name, or -1 for any other name.
+long ring_number(const std::string& name) {
+  constexpr std::string_view kPrefix = "ring_";
+  if (name.size() <= kPrefix.size() || name.compare(0, kPrefix.size(), kPrefix) != 0) return -1;
+  long v = 0;
+  const char* begin = name.data() + kPrefix.size();
+  const char* end = name.data() + name.size();
+  const auto [stop, ec] = std::from_chars(begin, end, v);
+  return ec == std::errc() && stop == end && *begin != '+' && *begin != '-' ? v : -1;
+}
+
+using V3 = std::array<double, 3>;
+V3 sub3(const V3& a, const V3& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+double dot3(const V3& a, const V3& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+V3 cross3(const V3& a, const V3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+V3 unit3(const V3& a) {
+  const double n = std::sqrt(dot3(a, a));
+  return n > 0 ? V3{a[0] / n, a[1] / n, a[2] / n} : V3{0, 0, 0};
+}
+/// The part of `d` normal to the unit vector `t`.
+V3 normal_part(const V3& d, const V3& t) {
+  const double a = dot3(d, t);
+  return {d[0] - a * t[0], d[1] - a * t[1], d[2] - a * t[2]};
+}
+V3 position(const TetMesh& m, int n) {
+  return {m.x[3 * static_cast<size_t>(n)], m.x[3 * static_cast<size_t>(n) + 1],
+          m.x[3 * static_cast<size_t>(n) + 2]};
+}
+
+/// `nodes` counter-clockwise about `t` around `c`, starting with the one nearest in angle to the
+/// reference direction `e1` (unit, normal to t).
+std::vector<int> by_angle(const TetMesh& m, const std::vector<int>& nodes, const V3& c, const V3& t,
+                          const V3& e1) {
+  const V3 e2 = cross3(t, e1);
+  std::vector<std::pair<double, int>> key;
+  key.reserve(nodes.size());
+  for (int n : nodes) {
+    const V3 d = sub3(position(m, n), c);
+    key.emplace_back(std::atan2(dot3(d, e2), dot3(d, e1)), n);
+  }
+  if (key.empty()) return {};
+  // The nearest to the reference starts (it sits at an angle of +-round-off on a swept mesh);
+  // the others follow at their angle from it in [0, 2 pi).
+  const auto first = std::min_element(key.begin(), key.end(), [](const auto& a, const auto& b) {
+    return std::abs(a.first) < std::abs(b.first);
+  });
+  const double a0 = first->first;
+  for (auto& [a, n] : key) {
+    a = std::fmod(a - a0 + 4 * std::numbers::pi, 2 * std::numbers::pi);
+    if (n == first->second) a = 0;
+  }
+  std::sort(key.begin(), key.end());
+  std::vector<int> out;
+  out.reserve(key.size());
+  for (const auto& [a, n] : key)
+    out.push_back(n);
+  return out;
+}
+
+std::vector<int> intersect(const std::vector<int>& a, const std::vector<int>* b) {
+  std::vector<int> out;
+  if (b) std::set_intersection(a.begin(), a.end(), b->begin(), b->end(), std::back_inserter(out));
+  return out;
+}
+
+/// Moves the ring_NNNN node sets into mesh.rings (see read_gmsh in mesh.hpp for what is rebuilt).
+void rebuild_rings(TetMesh& mesh, const std::string& file) {
+  std::vector<std::pair<long, std::string>> found;
+  for (const auto& [name, nodes] : mesh.node_sets)
+    if (const long k = ring_number(name); k >= 0) found.emplace_back(k, name);
+  if (found.empty()) return;
+  std::sort(found.begin(), found.end());
+  UROSIM_CHECK(found.size() >= 2, file, ": one ring node set (\"", found[0].second,
+               "\"); accepted: 2 or more ring_NNNN sets (sections along the line), or none");
+  auto set_of = [&](const char* name) -> const std::vector<int>* {
+    const auto it = mesh.node_sets.find(name);
+    return it == mesh.node_sets.end() ? nullptr : &it->second;
+  };
+  const std::vector<int>* lumen = set_of("lumen") ? set_of("lumen") : set_of("inner");
+  const std::vector<int>* outer = set_of("outer");
+
+  mesh.rings.assign(found.size(), MeshRing{});
+  for (size_t k = 0; k < found.size(); ++k) {
+    MeshRing& r = mesh.rings[k];
+    r.nodes = std::move(mesh.node_sets.at(found[k].second));
+    mesh.node_sets.erase(found[k].second);
+    UROSIM_CHECK(!r.nodes.empty(), file, ": ring node set \"", found[k].second,
+                 "\" is empty; accepted: rings with nodes");
+    V3 c{0, 0, 0};
+    for (int n : r.nodes) {
+      const V3 p = position(mesh, n);
+      for (int i = 0; i < 3; ++i)
+        c[i] += p[i];
+    }
+    for (int i = 0; i < 3; ++i)
+      r.centre[i] = c[i] / static_cast<double>(r.nodes.size());
+  }
+  const size_t last = mesh.rings.size() - 1;
+  for (size_t k = 0; k <= last; ++k) {
+    MeshRing& r = mesh.rings[k];
+    r.arc_length = k == 0 ? 0.0
+                          : mesh.rings[k - 1].arc_length +
+                                std::sqrt(dot3(sub3(r.centre, mesh.rings[k - 1].centre),
+                                               sub3(r.centre, mesh.rings[k - 1].centre)));
+    r.tangent = unit3(
+        sub3(mesh.rings[std::min(k + 1, last)].centre, mesh.rings[k == 0 ? 0 : k - 1].centre));
+    UROSIM_CHECK(r.tangent != (V3{0, 0, 0}), file, ": rings \"", found[k == 0 ? 0 : k - 1].second,
+                 "\" and \"", found[std::min(k + 1, last)].second,
+                 "\" have the same centre; accepted: ring sets in order along the line");
+  }
+
+  // The reference direction is carried from ring to ring (projected onto each plane), so that
+  // lumen[j] is the same column on every ring of a swept mesh, whatever its node numbering.
+  V3 ref{0, 0, 0};
+  for (size_t k = 0; k <= last; ++k) {
+    MeshRing& r = mesh.rings[k];
+    const std::vector<int> on_lumen = intersect(r.nodes, lumen);
+    const std::vector<int> on_outer = intersect(r.nodes, outer);
+    ref = unit3(normal_part(ref, r.tangent));
+    if (ref == V3{0, 0, 0}) {  // the first ring (or a line turned by a right angle)
+      const int n0 = !on_lumen.empty() ? on_lumen[0] : !on_outer.empty() ? on_outer[0] : r.nodes[0];
+      ref = unit3(normal_part(sub3(position(mesh, n0), r.centre), r.tangent));
+      if (ref == V3{0, 0, 0})
+        ref = unit3(cross3(r.tangent, std::abs(r.tangent[0]) < 0.9 ? V3{1, 0, 0} : V3{0, 1, 0}));
+    }
+    r.lumen = by_angle(mesh, on_lumen, r.centre, r.tangent, ref);
+    r.outer = by_angle(mesh, on_outer, r.centre, r.tangent, ref);
+  }
+}
+
 // The writer builds the file in memory with to_chars: locale-free, and the shortest text that
 // reads back to the same double, so a write -> read round trip is exact.
 void put_one(std::string& out, const std::string& v) {
@@ -433,23 +581,32 @@ TetMesh read_gmsh(const std::filesystem::path& file) {
     std::sort(nodes.begin(), nodes.end());
     nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
   }
+  rebuild_rings(mesh, file.string());
   return mesh;
 }
 
 void write_gmsh(const std::filesystem::path& file, const TetMesh& mesh) {
-  // Gmsh physical groups are made of elements, so only face sets (as triangles) and the volume
-  // are written; node sets without a face set of the same name have no place in the file and
-  // are dropped (a node set with a face set is rebuilt from its triangles on reading).
-  for (const auto& [name, faces] : mesh.face_sets)
+  // Gmsh physical groups are made of elements, so the face sets are written as triangles, the
+  // rings as point elements and the volume as tetrahedra; other node sets have no place in the
+  // file and are dropped (a node set with a face set of its name is rebuilt from the triangles).
+  for (const auto& [name, faces] : mesh.face_sets) {
     UROSIM_CHECK(name.find('"') == std::string::npos && name.find('\n') == std::string::npos,
                  file.string(), ": face set name '", name, "' cannot be a Gmsh physical name; ",
                  "accepted: names without quotes or line breaks");
+    UROSIM_CHECK(ring_number(name) < 0, file.string(), ": face set name '", name,
+                 "' would be read back as a section ring; accepted: names not of the form "
+                 "ring_NNNN");
+  }
   const int num_surfaces = static_cast<int>(mesh.face_sets.size());
+  const int num_rings = static_cast<int>(mesh.rings.size());
   const int nn = mesh.num_nodes();
   std::string out;
 
-  put(out, "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$PhysicalNames\n", num_surfaces + 1,
-      "\n3 1 \"solid\"\n");
+  put(out, "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$PhysicalNames\n", num_rings + num_surfaces + 1,
+      '\n');
+  for (int k = 0; k < num_rings; ++k)
+    put(out, "0 ", k + 1, " \"", ring_name(k), "\"\n");
+  put(out, "3 1 \"solid\"\n");
   int tag = 1;
   for (const auto& [name, faces] : mesh.face_sets)
     put(out, "2 ", tag++, " \"", name, "\"\n");
@@ -467,7 +624,12 @@ void write_gmsh(const std::filesystem::path& file, const TetMesh& mesh) {
     for (double v : box)
       put(out, ' ', v);
   };
-  put(out, "$Entities\n0 0 ", num_surfaces, " 1\n");
+  put(out, "$Entities\n", num_rings, " 0 ", num_surfaces, " 1\n");
+  // A point entity has one position: the ring's centre.
+  for (int k = 0; k < num_rings; ++k) {
+    const auto& c = mesh.rings[k].centre;
+    put(out, k + 1, ' ', c[0], ' ', c[1], ' ', c[2], " 1 ", k + 1, '\n');
+  }
   tag = 1;
   for (const auto& [name, faces] : mesh.face_sets) {
     put(out, tag);
@@ -502,7 +664,10 @@ void write_gmsh(const std::filesystem::path& file, const TetMesh& mesh) {
   size_t num_elements = mesh.tets.size();
   for (const auto& [name, faces] : mesh.face_sets)
     num_elements += faces.size();
-  put(out, "$Elements\n", num_surfaces + 1, ' ', num_elements, " 1 ", num_elements, '\n');
+  for (const auto& r : mesh.rings)
+    num_elements += r.nodes.size();
+  put(out, "$Elements\n", num_rings + num_surfaces + 1, ' ', num_elements, " 1 ", num_elements,
+      '\n');
   size_t element = 1;
   put(out, "3 1 4 ", mesh.tets.size(), '\n');
   for (const auto& t : mesh.tets)
@@ -512,6 +677,11 @@ void write_gmsh(const std::filesystem::path& file, const TetMesh& mesh) {
     put(out, "2 ", tag++, " 2 ", faces.size(), '\n');
     for (const auto& f : faces)
       put(out, element++, ' ', f[0] + 1, ' ', f[1] + 1, ' ', f[2] + 1, '\n');
+  }
+  for (int k = 0; k < num_rings; ++k) {  // element type 15: a 1-node point
+    put(out, "0 ", k + 1, " 15 ", mesh.rings[k].nodes.size(), '\n');
+    for (int n : mesh.rings[k].nodes)
+      put(out, element++, ' ', n + 1, '\n');
   }
   put(out, "$EndElements\n");
 

@@ -2,6 +2,10 @@
 
 #include <omp.h>
 
+#include <algorithm>
+#include <array>
+#include <utility>
+
 #include "common/error.hpp"
 
 namespace urosim::solid {
@@ -13,6 +17,70 @@ std::filesystem::path beside(const Scene& scene, const std::string& file) {
   return p.is_absolute() ? p : scene.file().parent_path() / p;
 }
 
+/// generate: ureter (thesis 4.2.2): the section swept along the centre line.
+void read_ureter(const Scene& scene, const Node& m, SolidSetup& s) {
+  UreterMeshSpec u;
+  u.resolution =
+      m.choice("resolution", {"mesh1", "mesh2", "mesh3", "mesh4", "mesh5"}, u.resolution);
+  const UreterResolution& row = ureter_resolution(u.resolution);
+  u.around = static_cast<int>(m.integer("around", row.around));
+  UROSIM_CHECK(u.around >= 3, m.path_of("around"), ": ", u.around,
+               "; accepted: 3 or more points around each contour");
+  u.layers = static_cast<int>(m.integer("layers", row.layers));
+  UROSIM_CHECK(u.layers >= 2, m.path_of("layers"), ": ", u.layers,
+               "; accepted: 2 or more node layers through the wall (2: lumen and outer only)");
+  u.element_size = m.quantity("element_size", Dim::length, u.element_size);
+  UROSIM_CHECK(u.element_size > 0, m.path_of("element_size"), ": ", u.element_size,
+               " cm; accepted: > 0 cm (Table 4.1: 0.7 cm)");
+  if (auto cs = m.optional_child("cross_section"))
+    u.section = geometry::CrossSection::from_scene(*cs, scene.file().parent_path());
+
+  // Required, so that no scene depends on where it lies relative to the shipped line.
+  UROSIM_CHECK(m.has("centerline"), m.path_of("centerline"),
+               ": required with generate: ureter; accepted: straight (with length: 6 cm, along +z) "
+               "or a CSV file of x, y, z points in cm (from a scene in configs/: "
+               "geometry/centerline_default.csv)");
+  const std::string line = m.text("centerline");
+  if (line == "straight") {
+    const double length = m.quantity("length", Dim::length);
+    UROSIM_CHECK(length > 0, m.path_of("length"), ": ", length, " cm; accepted: > 0 cm");
+    u.centerline = straight_centerline(length);
+  } else {
+    UROSIM_CHECK(!m.has("length"), m.path_of("length"),
+                 ": only with centerline: straight (a file's line has its own length; use "
+                 "segment: [s0, s1] to mesh part of it)");
+    try {
+      u.centerline = geometry::Centerline::read_csv(beside(scene, line));
+    } catch (const InputError& e) {
+      throw InputError(cat(m.path_of("centerline"), ": ", e.what()));
+    }
+  }
+  const double length = u.centerline.length();
+  if (m.has("segment")) {
+    const auto v = m.quantities("segment", Dim::length, 2);
+    UROSIM_CHECK(v[0] >= 0 && v[0] < v[1] && v[1] <= length * (1 + 1e-9), m.path_of("segment"),
+                 ": [", v[0], ", ", v[1], "] cm is not an interval of the centre line ",
+                 u.centerline.source(), "; accepted: [s0, s1] with 0 <= s0 < s1 <= ", length,
+                 " cm");
+    u.segment = std::array<double, 2>{v[0], std::min(v[1], length)};
+  }
+  m.done();
+  // The whole line must clear the wall, also outside the segment: one message names the bend.
+  try {
+    u.centerline.check_bends(u.section.outer_extent());
+  } catch (const InputError& e) {
+    throw InputError(cat(m.path_of("centerline"), ": ", e.what()));
+  }
+  try {
+    s.mesh = generate_ureter(u);
+  } catch (const InputError& e) {
+    throw InputError(cat(m.path(), ": ", e.what()));
+  }
+  s.mesh_source = "generated ureter";
+  s.mesh_kind = "ureter";
+  s.ureter = std::move(u);
+}
+
 void read_mesh(const Scene& scene, const Node& m, SolidSetup& s) {
   if (m.has("file")) {
     const auto file = beside(scene, m.text("file"));
@@ -22,9 +90,14 @@ void read_mesh(const Scene& scene, const Node& m, SolidSetup& s) {
                  "' not found");
     s.mesh = read_gmsh(file);
     s.mesh_source = file.string();
+    s.mesh_kind = "file";
     return;
   }
-  const std::string kind = m.choice("generate", {"tube"});
+  const std::string kind = m.choice("generate", {"tube", "ureter"});
+  if (kind == "ureter") {
+    read_ureter(scene, m, s);
+    return;
+  }
   TubeSpec t;
   t.inner_radius = m.quantity("inner_radius", Dim::length, t.inner_radius);
   t.outer_radius = m.quantity("outer_radius", Dim::length, t.outer_radius);
@@ -41,6 +114,7 @@ void read_mesh(const Scene& scene, const Node& m, SolidSetup& s) {
                ": need around >= 3, through >= 1, along >= 1");
   s.mesh = generate_tube(t);
   s.mesh_source = "generated " + kind;
+  s.mesh_kind = kind;
 }
 
 void read_material(const Scene& scene, const Node& m, SolidSetup& s) {
@@ -92,6 +166,17 @@ SolidSetup read_solid_setup(const Scene& scene, const Node& root) {
   UROSIM_CHECK(s.threads >= 1, solid.path_of("threads"), ": must be >= 1");
   read_mesh(scene, solid.child("mesh"), s);
   s.quality = check_mesh(s.mesh, s.mesh_source);
+  if (auto ib = solid.optional_child("ib_points")) {
+    // Until the fluid exists its cell size is a parameter here; write_mesh_outputs builds them.
+    s.ib_points_h = ib->quantity("h", Dim::length);
+    UROSIM_CHECK(*s.ib_points_h > 0, ib->path_of("h"), ": ", *s.ib_points_h,
+                 " cm; accepted: > 0 cm (the smallest fluid cell size, e.g. 0.036 cm)");
+    ib->done();
+    const bool lumen_grid = !s.mesh.rings.empty() && s.mesh.rings.front().lumen.size() >= 3;
+    UROSIM_CHECK(lumen_grid, ib->path(), ": the mesh (", s.mesh_source,
+                 ") has no section rings with lumen nodes; accepted: generate: ureter, or a Gmsh "
+                 "file with ring_NNNN node sets and a lumen surface");
+  }
   read_material(scene, solid.child("material"), s);
 
   if (auto solve = solid.optional_child("solve")) {

@@ -7,13 +7,20 @@
 #include "common/scene.hpp"
 #include "solid/materials/wall_material.hpp"
 #include "solid/mesh.hpp"
+#include "solid/mesh_ureter.hpp"
 #include "solid/solid_solver.hpp"
 
 namespace urosim::solid {
 
 struct SolidSetup {
   TetMesh mesh;
-  std::string mesh_source;  ///< "generated tube" or the file
+  std::string mesh_source;  ///< "generated tube", "generated ureter" or the file
+  std::string mesh_kind;    ///< tube | ureter (generated) | file
+  /// generate: ureter: what was built (section, centre line, segment, counts); else nullopt.
+  std::optional<UreterMeshSpec> ureter;
+  /// solid.ib_points.h (cm), the fluid cell size the lumen's immersed-boundary points are made
+  /// for (errata: IB point spacing); nullopt: no IB points.
+  std::optional<double> ib_points_h;
   MeshQuality quality;
   WallMaterial material;
   std::string material_model;  ///< linear | equivalent_strain_table

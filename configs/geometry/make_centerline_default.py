@@ -5,20 +5,26 @@ The thesis took its centre line from one patient's CT model in Mimics (4.2.1, Fi
 not publish it. This is a smooth planar S-curve in the y-z plane that fits the thesis's fluid box
 of 0.5 x 4 x 22.5 cm (4.3), taken as x in [-0.25, 0.25], y in [-2, 2], z in [0, 22.5]:
 
-  z from Z0 to Z1 (1 cm margins), a straight lead-in and lead-out of STRAIGHT cm at each end, and
-  between them y = A (sin(2 pi xi) - sin(4 pi xi) / 2), xi in [0, 1] along z,
+  z from Z0 = 0 to Z1 = 22.5 (the box's end faces), a straight lead-in and lead-out of STRAIGHT cm
+  at each end, and between them y = A (sin(2 pi xi) - sin(4 pi xi) / 2), xi in [0, 1] along z,
 
 whose slope and curvature vanish at both ends (so the straight parts join it with continuous
-curvature and the line meets both end faces of the box at right angles), and whose amplitude A is
-solved so that the length is LENGTH (the 21 cm of Eq 5.41; the cropped CT model was 19.95 cm). One
-point every DZ cm of z. Run: /usr/bin/python3 make_centerline_default.py
+curvature), and the line starts and ends on the box's end faces, meeting them at right angles: the
+fluid's inlet and outlet are then the lumen's open ends. The amplitude A is solved so that the
+length is LENGTH = 23.0 cm, which is the S of 1.5 <= z <= 21 cm that earlier versions solved for
+21 cm, extended straight by 1 cm at each end to reach the faces.
+
+The thesis's ureter is about 21 cm long (Eq 5.41; the cropped CT model was 19.95 cm, 4.2.1): a line
+that spans the 22.5 cm box end to end cannot be shorter than 22.5 cm, so this approximation is 2 cm
+(10%) longer than the thesis's ureter, and a 0.7 cm mesh of it has 34 rings where the thesis's
+Mesh 4 has 31. One point every DZ cm of z. Run: /usr/bin/python3 make_centerline_default.py
 """
 import math
 import os
 
-Z0, Z1 = 1.0, 21.5      # cm: the box is 22.5 cm long
-STRAIGHT = 0.5          # cm of straight line at each end (four or more collinear points)
-LENGTH = 21.0           # cm
+Z0, Z1 = 0.0, 22.5      # cm: the box's end faces
+STRAIGHT = 1.5          # cm of straight line at each end (four or more collinear points)
+LENGTH = 23.0           # cm: spans the box (the thesis's ureter is about 21 cm, Eq 5.41)
 DZ = 0.1                # cm between points along z
 WALL = 0.25             # cm, the default outer radius: the wall must stay in |y| <= 2
 
@@ -75,10 +81,12 @@ def main():
             "# patient's CT model in Mimics, not published): a smooth planar S-curve in the y-z plane,\n"
             f"# y = A (sin(2 pi xi) - sin(4 pi xi) / 2) with A = {a:.6f} cm between straight ends of\n"
             f"# {STRAIGHT} cm, z from {Z0} to {Z1} cm, made by make_centerline_default.py.\n"
-            f"# Length {LENGTH} cm (Eq 5.41's 21 cm); |y| <= {ymax:.4f} cm; tightest bend radius\n"
-            f"# {1 / kmax:.3f} cm. It fits the thesis's fluid box (4.3) taken as x in [-0.25, 0.25],\n"
-            "# y in [-2, 2], z in [0, 22.5] cm with the 0.25 cm wall, and its tangent is +z at both\n"
-            "# ends, at right angles to the box's end faces (1 cm away; extend straight to reach them).\n"
+            f"# Length {LENGTH} cm: it spans the thesis's fluid box (4.3), taken as x in [-0.25, 0.25],\n"
+            "# y in [-2, 2], z in [0, 22.5] cm, from end face to end face, meeting both at right angles\n"
+            "# (tangent +z, straight for the first and last 1.5 cm). The thesis's ureter is about 21 cm\n"
+            "# (Eq 5.41; the cropped CT model 19.95 cm): this approximation is 2 cm longer so that it\n"
+            f"# spans the box. |y| <= {ymax:.4f} cm (the 0.25 cm wall stays in |y| <= 2); tightest bend\n"
+            f"# radius {1 / kmax:.3f} cm.\n"
         )
         for z, y in zip(zs, ys):
             f.write(f"0, {y:.12f}, {z:.12f}\n")

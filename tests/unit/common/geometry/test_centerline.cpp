@@ -165,8 +165,8 @@ TEST(CenterlineHelix, FramesTurnAgainstTheTorsionOnly) {
 TEST(CenterlineDefault, FitsTheBoxAndMeetsTheEndFacesSquarely) {
   const Centerline line =
       Centerline::read_csv(fs::path(UROSIM_SOURCE_DIR) / "configs/geometry/centerline_default.csv");
-  EXPECT_GE(line.length(), 20.5);
-  EXPECT_LE(line.length(), 21.5);
+  EXPECT_GE(line.length(), 22.99);
+  EXPECT_LE(line.length(), 23.01);
   EXPECT_NEAR((line.tangent(0) - Vector3d::UnitZ()).norm(), 0, 1e-6);
   EXPECT_NEAR((line.tangent(line.length()) - Vector3d::UnitZ()).norm(), 0, 1e-6);
   const double wall = 0.25;

@@ -147,12 +147,12 @@ TEST(SweptSurfaceDefault, StarAlongTheDefaultLineStaysInTheBox) {
                                                "configs/geometry/centerline_default.csv");
   const SweptSurface w(CrossSection::star(), line, SweptSurface::uniform_rings(line.length(), 0.7),
                        61);
-  EXPECT_EQ(w.rings(), 31);
+  EXPECT_EQ(w.rings(), 34);
   for (const Vector3d& q : w.outer_points()) {
     EXPECT_LE(std::abs(q.x()), 0.25 + 1e-12);
     EXPECT_LE(std::abs(q.y()), 2.0);
-    EXPECT_GT(q.z(), 0.0);
-    EXPECT_LT(q.z(), 22.5);
+    EXPECT_GT(q.z(), -1e-12);
+    EXPECT_LT(q.z(), 22.5 + 1e-12);
   }
   // Lumen points lie strictly between the centre line and the outer contour along their ray.
   for (int k = 0; k < w.rings(); ++k)
