@@ -47,7 +47,7 @@ struct TubeSpec {
 
 /// Structured hexahedra in (theta, r, z), each split into 6 tetrahedra consistently (Kuhn), so
 /// faces match across elements. Sets: node and face sets "inner", "outer", "end_lo" (z = 0),
-/// "end_hi" (z = length); node set "all".
+/// "end_hi" (z = length); node set "all"; rings: one per z layer (arc length z, lumen inner).
 TetMesh generate_tube(const TubeSpec& spec);
 
 /// Reads Gmsh MSH 4.1 (ASCII or binary): 3D elements of type 4 (tetrahedra) are the mesh; physical

@@ -125,6 +125,24 @@ TetMesh generate_tube(const TubeSpec& spec) {
     else
       UROSIM_ASSERT(false && "tube boundary face on no set");
   }
+
+  // One section ring per z layer (the contraction and intra-abdominal pressure act on them). The
+  // numbering makes a layer's nodes contiguous, so they come out sorted; theta increases
+  // counter-clockwise about +z, the tangent.
+  mesh.rings.resize(g.along + 1);
+  for (int iz = 0; iz <= g.along; ++iz) {
+    MeshRing& ring = mesh.rings[iz];
+    ring.arc_length = spec.length * iz / static_cast<double>(g.along);
+    ring.centre = {0.0, 0.0, ring.arc_length};
+    ring.tangent = {0.0, 0.0, 1.0};
+    for (int ir = 0; ir <= g.through; ++ir)
+      for (int it = 0; it < g.around; ++it)
+        ring.nodes.push_back(g.node(it, ir, iz));
+    for (int it = 0; it < g.around; ++it) {
+      ring.outer.push_back(g.node(it, g.through, iz));
+      ring.lumen.push_back(g.node(it, 0, iz));
+    }
+  }
   return mesh;
 }
 

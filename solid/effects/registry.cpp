@@ -1,9 +1,11 @@
 #include "solid/effects/registry.hpp"
 
 #include "common/error.hpp"
+#include "solid/effects/contraction.hpp"
 #include "solid/effects/external_pressure.hpp"
 #include "solid/effects/fixed_nodes.hpp"
 #include "solid/effects/gravity.hpp"
+#include "solid/effects/intra_abdominal_pressure.hpp"
 #include "solid/effects/prescribed_motion.hpp"
 
 namespace urosim::solid {
@@ -26,6 +28,8 @@ constexpr Entry kEffects[] = {
     {"external_pressure", &make<ExternalPressure>},
     {"gravity", &make<Gravity>},
     {"prescribed_motion", &make<PrescribedMotion>},
+    {"contraction", &make<Contraction>},
+    {"intra_abdominal_pressure", &make<IntraAbdominalPressure>},
 };
 
 template <typename Map>
