@@ -321,6 +321,28 @@ TEST(Contraction, RemoveNetForceZeroesEachSectionsResultant) {
     }
 }
 
+// Circular muscle squeezes the section: with the nodes of the loaded rings moved along the axis
+// (a tilted ring, as in a bent ureter), the load still has no component along the tangent.
+TEST(Contraction, LoadStaysInTheSectionPlaneWhenNodesMoveAxially) {
+  const Fixture fx;
+  std::vector<double> x = fx.mesh().x;
+  for (int n = 0; n < fx.mesh().num_nodes(); ++n)
+    x[3 * n + 2] += 0.05 * x[3 * n] + 0.01 * (x[3 * n + 1] > 0);
+  for (const char* model : {"constant_window", "time_window"})
+    for (const char* distribution : {"outer_traction", "thesis_all_nodes"}) {
+      auto e =
+          contraction(fx.model, std::string("{model: ") + model +
+                                    ", pressure: 1000 Ba, distribution: " + distribution + "}");
+      const auto f = forces(*e, x, 0.9);
+      double largest = 0;
+      for (int n = 0; n < fx.mesh().num_nodes(); ++n) {
+        largest = std::max(largest, at(f, n).norm());
+        EXPECT_LE(std::abs(f[3 * n + 2]), 1e-14 * at(f, n).norm()) << model << " " << n;
+      }
+      EXPECT_GT(largest, 0) << model << " " << distribution;
+    }
+}
+
 TEST(Contraction, LoadFactorScalesLinearly) {
   const Fixture fx;
   for (const char* model : {"constant_window", "time_window"}) {
