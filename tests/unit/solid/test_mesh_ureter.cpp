@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -265,6 +266,32 @@ TEST(MeshUreter, GmshRoundTripKeepsTetsSetsAndRings) {
         EXPECT_GT(dot(r.rings[k].tangent, m.rings[k].tangent), std::cos(0.01)) << k;
       }
     }
+  }
+}
+
+TEST(MeshUreter, GmshItselfKeepsTheRings) {
+  // The rings are plain 0D physical groups: Gmsh reads them and writes them back.
+  const fs::path gmsh = "/usr/bin/gmsh";
+  if (!fs::exists(gmsh)) GTEST_SKIP() << "no " << gmsh;
+  UreterMeshSpec s;
+  s.centerline = geometry::Centerline::read_csv(default_line_file());
+  const TetMesh m = generate_ureter(s);
+  const fs::path ours = temp_path(".msh"), theirs = temp_path("_gmsh.msh");
+  write_gmsh(ours, m);
+  const std::string command = gmsh.string() + " " + ours.string() +
+                              " -0 -format msh41 -save_all -o " + theirs.string() +
+                              " > /dev/null 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  const TetMesh r = read_gmsh(theirs);
+  fs::remove(ours);
+  fs::remove(theirs);
+  EXPECT_EQ(r.num_tets(), m.num_tets());
+  EXPECT_EQ(r.face_sets.at("lumen").size(), m.face_sets.at("lumen").size());
+  ASSERT_EQ(r.rings.size(), m.rings.size());
+  for (size_t k = 0; k < m.rings.size(); ++k) {
+    EXPECT_EQ(r.rings[k].nodes, m.rings[k].nodes) << k;  // Gmsh keeps the node tags
+    EXPECT_EQ(r.rings[k].lumen, m.rings[k].lumen) << k;
+    EXPECT_EQ(r.rings[k].outer, m.rings[k].outer) << k;
   }
 }
 
