@@ -22,7 +22,7 @@
 /// per-node loading (L.1639). Magnitudes are dead (reference areas); directions follow the current
 /// positions: from the node toward the section centre, projected onto the section plane (normal to
 /// the ring's reference tangent), because circular muscle squeezes the section and the thesis
-/// models no longitudinal contraction (5.2); the 3D vector of Eqs 5.6-5.8 has an axial part only
+/// models only the circular muscle (L.1620); the 3D vector of Eqs 5.6-5.8 has an axial part only
 /// through the drift of the centre. `remove_net_force: true` subtracts each section's resultant
 /// over its loaded nodes (the errata's reading of Eqs 5.23-5.28), so a contraction cannot push
 /// the section sideways. `load_factor` (the quasi-static ramp) multiplies everything.
@@ -43,6 +43,9 @@
 ///   travel direction), distribution (outer_traction | thesis_all_nodes), remove_net_force
 ///   (false); constant_window: length (3 cm, Table 5.1); time_window: window (2.3 s) or length
 ///   (window = length / speed, Eq 5.15 as printed), ramp (ring spacing / speed).
+///   results (prefix contraction_<name>_): pressure_Ba, force_per_node_dyn (p x area_per_node),
+///   length (constant_window) or window_s and ramp_s (time_window), peak_load_dyn (the largest
+///   sum over a step of the inward node loads' magnitudes, before any net-force removal).
 #include <vector>
 
 #include "solid/effects/section_loads.hpp"
