@@ -244,7 +244,13 @@ IbPointSet subdivide_quad_grid(std::span<const double> nodes, int rings, int poi
             std::min(q.longest_diagonal(ns[r], nt[j], 0), q.longest_diagonal(ns[r], nt[j], 1));
         if (d <= h) continue;
         any = true;
-        if (q.side_along() / ns[r] >= q.side_around() / nt[j])
+        // Raise the longer sub-side, unless that one would fall below h / 2 and the other not:
+        // a column of 0.026 cm with h = 0.036 cm fits with more sub-rows (0.024 x 0.026 has a
+        // 0.0355 cm diagonal), while halving the column would leave 0.013 cm.
+        const double a = q.side_along() / ns[r], b = q.side_around() / nt[j];
+        const bool a_ok = q.side_along() / (ns[r] + 1) >= 0.5 * h;
+        const bool b_ok = q.side_around() / (nt[j] + 1) >= 0.5 * h;
+        if (a_ok != b_ok ? a_ok : a >= b)
           raise_s[r] = 1;
         else
           raise_t[j] = 1;

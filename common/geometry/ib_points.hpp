@@ -22,7 +22,8 @@
 ///   so sides <= h is not enough. The diagonal vector of the sub-quad at (xi, eta) is affine in
 ///   (xi, eta), so the longest diagonal of a quad is at one of its four corner sub-quads: each quad
 ///   takes the diagonal direction whose longest instance is shorter, and while that exceeds h the
-///   count of its longer sub-side (its gap's or its column's) goes up by one. Every sub-triangle
+///   count of its longer sub-side (its gap's or its column's) goes up by one, or of the shorter
+///   one when only that keeps its sub-side at least h / 2. Every sub-triangle
 ///   edge, diagonals included, ends at most h (exactly, up to rounding: the check allows 1e-12 h).
 /// - What is then out of reach is the lower bound, and it is reported, not hidden: shortening a
 ///   diagonal may take sides below h / 2 (a square cell of side L in (0.894 h, h] needs 2 x 2,
