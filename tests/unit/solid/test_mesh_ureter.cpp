@@ -448,6 +448,18 @@ TEST(MeshUreterIb, AreasTileTheStraightLumenAndEdgesStayWithinH) {
   const geometry::IbPointSet coarse = lumen_ib_points(m, 0.036);
   EXPECT_GT(coarse.stats.below_half_h, 0);
   EXPECT_EQ(coarse.stats.short_parent_edges, 0);
+  // Sampled at equal lumen arc length, the columns are all 0.026 cm: then the thesis's h fits
+  // too (sub-rows of 0.024 cm, diagonals of 0.0355 cm).
+  UreterMeshSpec even = straight_spec(6.0, 0.0, 6.0);
+  const auto star = geometry::CrossSection::star();
+  even.section =
+      geometry::CrossSection(star.inner(), star.outer(), geometry::Sampling::lumen_arc_length);
+  const TetMesh me = generate_ureter(even);
+  const geometry::IbPointSet p = lumen_ib_points(me, 0.036);
+  EXPECT_EQ(p.stats.below_half_h, 0);
+  EXPECT_EQ(p.stats.above_h, 0);
+  EXPECT_GE(p.stats.min_edge, 0.018 * (1 - 1e-12));
+  EXPECT_NEAR(p.stats.total_area / face_set_area(me, "lumen"), 1.0, 1e-10);
 }
 
 TEST(MeshUreterIb, OutputsWriteTheMeshThePointsAndTheirFigures) {
