@@ -21,6 +21,7 @@
 #include "common/summary.hpp"
 #include "solid/effects/registry.hpp"
 #include "solid/solid_setup.hpp"
+#include "solid/ureter_diagnostics.hpp"
 #include "solid/wall_diagnostics.hpp"
 
 namespace fs = std::filesystem;
@@ -95,9 +96,15 @@ int run(const Args& args, Summary& summary, fs::path& out) {
   root.has("coupling");
   root.has("fluid");
 
-  // 2. Mesh, material, time and solve settings; every element checked for inversion.
+  // 2. Mesh, material, time and solve settings; every element checked for inversion. The ureter
+  // outputs (probes, observation node, smoothing, snapshots) are read first, from the same root,
+  // so the output block's done() knows them.
+  UreterOutputOptions ureter_output = read_ureter_output(root);
   SolidSetup setup = read_solid_setup(scene, root);
   root.done();
+  // A mesh with section rings samples them (rings.csv): by default every 1 ms of a dynamic run.
+  if (!setup.mesh.rings.empty() && !setup.quasi_static && setup.series_every == 0)
+    setup.series_every = 1e-3;
   omp_set_num_threads(setup.threads);
   fs::create_directories(out);
   {
@@ -133,16 +140,24 @@ int run(const Args& args, Summary& summary, fs::path& out) {
   SolidSolver solver(model, std::move(effects), dt);
   solver.set_mass_damping(c_mass);
 
-  // 5. Output: fields (HDF5 + XDMF) and the time series (CSV).
+  // 5. Output: fields (HDF5 + XDMF), the time series (CSV), the ureter's rings and probes.
   std::vector<int> tets;
   for (const auto& t : model.mesh().tets)
     tets.insert(tets.end(), t.begin(), t.end());
   TetFieldWriter fields(out, "fields", model.num_nodes(), tets);
-  CsvWriter series(out / "series.csv", {"time_s", "kinetic_energy", "external_work", "damping_work",
-                                        "residual_ratio", "outer_radial_displacement_mid",
-                                        "max_equivalent_strain", "shear_modulus_at_max_strain"});
+  UreterDiagnostics ureter(model.mesh(), std::move(ureter_output));
+  ureter.open(out);
+  std::vector<std::string> columns({"time_s", "kinetic_energy", "external_work", "damping_work",
+                                    "residual_ratio", "outer_radial_displacement_mid",
+                                    "max_equivalent_strain", "shear_modulus_at_max_strain",
+                                    "internal_work"});
+  if (ureter.observe_node() >= 0) columns.push_back("von_mises_observe_node");
+  CsvWriter series(out / "series.csv", columns);
   write_fields(fields, solver);
   double next_fields = setup.fields_every, next_series = 0;
+  long last_fields_step = 0;
+  std::size_t next_snapshot = 0;
+  const auto& snapshots = ureter.options().snapshots;
   const auto record = [&](const SolidSolver& s) {
     const double t = s.state().time;
     const bool due =
@@ -151,15 +166,25 @@ int run(const Args& args, Summary& summary, fs::path& out) {
       const Balance& b = s.balance();
       const auto e = model.element_fields(s.state().x, s.state().v);
       const auto k = std::max_element(e.eps_eq.begin(), e.eps_eq.end()) - e.eps_eq.begin();
-      series.row({t, b.kinetic_energy, s.state().external_work, s.state().damping_work,
-                  b.external > 0 ? b.residual / b.external : b.residual,
-                  outer_radial_displacement_mid(model.mesh(), s.state().x).mean, e.eps_eq[k],
-                  e.shear_modulus[k]});
+      // The ring history of a relaxation is fictitious: its rings are sampled at the end only.
+      if (!setup.quasi_static) ureter.sample(t, s.state().x, find_contact(s), e.von_mises);
+      std::vector<double> row({t, b.kinetic_energy, s.state().external_work, s.state().damping_work,
+                               b.external > 0 ? b.residual / b.external : b.residual,
+                               outer_radial_displacement_mid(model.mesh(), s.state().x).mean,
+                               e.eps_eq[k], e.shear_modulus[k], s.state().internal_work});
+      if (ureter.observe_node() >= 0) row.push_back(ureter.observe_von_mises());
+      series.row(row);
       next_series += setup.series_every;
     }
-    if (setup.fields_every > 0 && t >= next_fields - 1e-12 * dt) {
+    bool write = setup.fields_every > 0 && t >= next_fields - 1e-12 * dt;
+    if (write) next_fields += setup.fields_every;
+    // Snapshots (Fig 5.8): the first step at or after each time, once.
+    for (; next_snapshot < snapshots.size() && t >= snapshots[next_snapshot] - 1e-12 * dt;
+         ++next_snapshot)
+      write = true;
+    if (write && s.state().step != last_fields_step) {
       write_fields(fields, s);
-      next_fields += setup.fields_every;
+      last_fields_step = s.state().step;
     }
   };
 
@@ -210,9 +235,16 @@ int run(const Args& args, Summary& summary, fs::path& out) {
     progress.finish(solver.state().time, solver.state().step);
     summary.set("solve", "mode", std::string("dynamic"));
   }
-  write_fields(fields, solver);
+  if (solver.state().step != last_fields_step) write_fields(fields, solver);
 
-  // 7. Results, effect shares, cost.
+  // 7. Results: the wall, the ureter (smoothed probes, pulse metrics; files renamed complete),
+  // the energy balance, the effects; effect shares, cost.
+  if (setup.quasi_static) {
+    const auto e = model.element_fields(solver.state().x, solver.state().v);
+    ureter.sample(solver.state().time, solver.state().x, find_contact(solver), e.von_mises);
+  }
+  report_energy(energy_balance(solver), summary);
+  ureter.finish(out, summary);
   for (const auto& [key, value] : wall_results(solver))
     summary.result(key, value);
   std::map<std::string, double> effect_results;
@@ -232,6 +264,7 @@ int run(const Args& args, Summary& summary, fs::path& out) {
                   std::max(1.0, static_cast<double>(solver.state().step) * model.num_tets()));
   summary.set("files", "fields", std::string("fields.xdmf"));
   summary.set("files", "series", std::string("series.csv"));
+  if (!ureter.options().probes.empty()) summary.set_list("files", "plots", plot_probes(out));
   return 0;
 }
 

@@ -31,9 +31,20 @@ SolidSolver::SolidSolver(const SolidModel& model, std::vector<std::unique_ptr<So
 }
 
 void SolidSolver::set_velocities(std::span<const double> v) {
+  // The energy balance counts the kinetic energy the caller sets as injected (free dofs only,
+  // as the step's own kinetic energy).
+  const auto mass = model_.mass();
+  const auto kinetic = [&] {
+    double ke = 0;
+    for (std::size_t i = 0; i < state_.v.size(); ++i)
+      if (free_[i]) ke += 0.5 * mass[i / 3] * state_.v[i] * state_.v[i];
+    return ke;
+  };
+  const double before = kinetic();
   state_.v.assign(v.begin(), v.end());
   for (const auto* e : constraint_effects_)
     e->impose(state_.x, state_.v, state_.time);
+  state_.injected_kinetic_energy += kinetic() - before;
 }
 
 void SolidSolver::step(double load_factor) {
@@ -68,8 +79,11 @@ void SolidSolver::step(double load_factor) {
   const double c = state_.mass_damping;
   const double a = 1.0 - 0.5 * c * dt_, b = 1.0 / (1.0 + 0.5 * c * dt_);
   const auto mass = model_.mass();
-  double r2 = 0, e2 = 0, ke = 0, work = 0, damp = 0;
-#pragma omp parallel for schedule(static) reduction(+ : r2, e2, ke, work, damp)
+  // Work increments with the midpoint velocity: m (v_new - v_old) = dt (f - c m v_mid) times
+  // v_mid is exactly KE(new) - KE(old) = (f_int + f_ext) v_mid dt - c m v_mid^2 dt per dof, so the
+  // energy balance closes to round-off (x moves by dt v_new; v_mid is what the update conserves).
+  double r2 = 0, e2 = 0, ke = 0, work = 0, work_int = 0, damp = 0;
+#pragma omp parallel for schedule(static) reduction(+ : r2, e2, ke, work, work_int, damp)
   for (std::size_t i = 0; i < n; ++i) {
     const double m = mass[i / 3];
     const double v_old = state_.v[i];
@@ -81,7 +95,8 @@ void SolidSolver::step(double load_factor) {
       r2 += f_[i] * f_[i];
       e2 += state_.f_ext[i] * state_.f_ext[i];
       ke += 0.5 * m * v_new * v_new;
-      work += state_.f_ext[i] * dt_ * v_new;
+      work += state_.f_ext[i] * dt_ * v_mid;
+      work_int += f_int_[i] * dt_ * v_mid;
       damp += c * m * v_mid * v_mid * dt_;
     }
   }
@@ -94,6 +109,7 @@ void SolidSolver::step(double load_factor) {
                        state_.step, "; the time step is too long for the loads or damping"));
   balance_ = {std::sqrt(r2), std::sqrt(e2), ke};
   state_.external_work += work;
+  state_.internal_work += work_int;
   state_.damping_work += damp;
   state_.time += dt_;
   last_dt_ = dt_;

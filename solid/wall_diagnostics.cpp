@@ -60,6 +60,38 @@ WallFields wall_fields(const SolidSolver& solver) {
   return f;
 }
 
+EnergyBalance energy_balance(const SolidSolver& solver) {
+  const SolidState& s = solver.state();
+  EnergyBalance e;
+  e.injected = s.injected_kinetic_energy;
+  // Before the first step the kinetic energy is what was set.
+  e.kinetic = s.step > 0 ? solver.balance().kinetic_energy : e.injected;
+  e.internal_work = s.internal_work;
+  e.external_work = s.external_work;
+  e.damping_work = s.damping_work;
+  e.imbalance = e.kinetic - e.injected - e.internal_work - e.external_work + e.damping_work;
+  const double scale = std::max(
+      {std::abs(e.external_work), std::abs(e.internal_work), std::abs(e.injected), 1e-300});
+  e.imbalance_relative = std::abs(e.imbalance) / scale;
+  return e;
+}
+
+void report_energy(const EnergyBalance& energy, Summary& summary) {
+  summary.set("energy", "kinetic", energy.kinetic);
+  if (energy.injected != 0) summary.set("energy", "injected", energy.injected);
+  summary.set("energy", "internal_work", energy.internal_work);
+  summary.set("energy", "external_work", energy.external_work);
+  summary.set("energy", "damping_work", energy.damping_work);
+  summary.set("energy", "imbalance_relative", energy.imbalance_relative);
+  summary.set("definitions", "energy",
+              "work done on the nodes by each force, with the midpoint velocity of each step; "
+              "kinetic = injected + internal_work + external_work - damping_work up to "
+              "imbalance_relative x max(|external_work|, |internal_work|, injected); "
+              "internal_work includes the wall's material damping, damping_work is the "
+              "mass-proportional damping's");
+  summary.result("energy_imbalance_relative", energy.imbalance_relative);
+}
+
 std::map<std::string, double> wall_results(const SolidSolver& solver) {
   std::map<std::string, double> r;
   const auto rd = outer_radial_displacement_mid(solver.model().mesh(), solver.state().x);
