@@ -117,7 +117,10 @@ Contact::Contact(const Node& node, const SolidModel& model) {
       }
     }
   if (!std::isfinite(layer)) layer = h_min;  // a face set that no tetrahedron owns
-  if (!max_depth_given) max_depth_ = 0.5 * layer;
+  // Half a layer never reaches past the wall; beyond two smallest altitudes the penalty has failed
+  // anyway (with auto it takes a contact pressure of several E_max), and a deeper reach only
+  // widens every search box.
+  if (!max_depth_given) max_depth_ = std::min(0.5 * layer, 2.0 * h_min);
 
   // The contact spring of node i: omega^2 = 4 (k_n / 2) A_i / m_i (see stable_time_step).
   const auto mass = model.mass();
@@ -152,7 +155,7 @@ Contact::Contact(const Node& node, const SolidModel& model) {
 
   xs_.resize(3 * n);
   face_normal_.resize(3 * nf);
-  plane_.resize(4 * nf);
+  frame_.resize(12 * nf);
   node_normal_.resize(3 * n);
   node_area_.resize(n);
   fc_.resize(3 * n);
@@ -175,28 +178,27 @@ void Contact::select_faces() {
   // Each node writes its own slots only: the same result for any thread count.
 #pragma omp parallel for schedule(static) if (n >= kParallelNodes)
   for (int i = 0; i < n; ++i) {
-    const Vec3 x(&xs_[3 * i]), ni(&node_normal_[3 * i]);
+    const Vec3 x(&xs_[3 * i]);
+    const double* ni = &node_normal_[3 * i];
     double best = kInf;
     int best_face = -1;
-    PointTriangle best_pt;
+    std::array<double, 3> best_w{};
     for (int f : search_->candidates(i)) {
-      // One 32-byte plane per face (n, n.a) settles most candidates without touching vertices.
-      const double* pl = &plane_[4 * f];
-      if (ni[0] * pl[0] + ni[1] * pl[1] + ni[2] * pl[2] >= facing_) continue;
-      const double d = x[0] * pl[0] + x[1] * pl[1] + x[2] * pl[2] - pl[3];
+      const double* fr = &frame_[12 * f];
+      if (ni[0] * fr[0] + ni[1] * fr[1] + ni[2] * fr[2] >= facing_) continue;
+      const double d = frame_dot(fr, x);
       if (d <= lo || d >= hi || std::abs(d) >= std::abs(best)) continue;
-      const auto& t = local_faces_[f];
-      const Vec3 a(&xs_[3 * t[0]]), nf(pl);
-      const PointTriangle pt = project_point(x, a, Vec3(&xs_[3 * t[1]]), Vec3(&xs_[3 * t[2]]), nf,
-                                             2.0 * face_area_[f], kInsideTolerance);
-      if (!pt.inside) continue;
+      const double w1 = frame_dot(fr + 4, x);
+      if (w1 < -kInsideTolerance) continue;
+      const double w2 = frame_dot(fr + 8, x);
+      if (w2 < -kInsideTolerance || 1.0 - w1 - w2 < -kInsideTolerance) continue;
       best = d;
       best_face = f;
-      best_pt = pt;
+      best_w = {1.0 - w1 - w2, w1, w2};
     }
     node_gap_[i] = best;
     node_face_[i] = best_face;
-    node_w_[i] = best_pt.w;
+    node_w_[i] = best_w;
   }
 }
 
@@ -204,41 +206,58 @@ void Contact::add_forces(const SolidState& state, double /*t*/, double /*load_fa
                          std::span<double> f) {
   const int n = static_cast<int>(nodes_.size());
   const std::size_t nf = local_faces_.size();
-  // 1. Current surface: positions, unit face normals and areas, area-weighted node normals.
-  for (int i = 0; i < n; ++i)
-    for (int c = 0; c < 3; ++c)
-      xs_[3 * i + c] = state.x[3 * nodes_[i] + c];
-  for (std::size_t k = 0; k < nf; ++k) {
-    const auto& t = local_faces_[k];
-    const Vec3 a(&xs_[3 * t[0]]), b(&xs_[3 * t[1]]), c(&xs_[3 * t[2]]);
-    const Vec3 cr = (b - a).cross(c - a);
-    const double two_area = cr.norm();
-    face_area_[k] = 0.5 * two_area;
-    const Vec3 un = cr / two_area;
-    for (int c2 = 0; c2 < 3; ++c2)
-      face_normal_[3 * k + c2] = plane_[4 * k + c2] = un[c2];
-    plane_[4 * k + 3] = un.dot(a);
-  }
-  for (int i = 0; i < n; ++i) {
-    Vec3 s = Vec3::Zero();
-    double area = 0;
-    for (int k = node_face_start_[i]; k < node_face_start_[i + 1]; ++k) {
-      const int face = node_faces_[k];
-      s += face_area_[face] * Vec3(&face_normal_[3 * face]);
-      area += face_area_[face] / 3.0;
+  // 1. Current surface: positions, unit face normals and areas, area-weighted node normals. Every
+  // loop writes its own slots: threads do not change a bit.
+  const bool par = n >= kParallelNodes;
+#pragma omp parallel if (par)
+  {
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i)
+      for (int c = 0; c < 3; ++c)
+        xs_[3 * i + c] = state.x[3 * nodes_[i] + c];
+#pragma omp for schedule(static)
+    for (std::size_t k = 0; k < nf; ++k) {
+      const auto& t = local_faces_[k];
+      const Vec3 a(&xs_[3 * t[0]]), b(&xs_[3 * t[1]]), c(&xs_[3 * t[2]]);
+      const Vec3 cr = (b - a).cross(c - a);
+      const double two_area = cr.norm();
+      face_area_[k] = 0.5 * two_area;
+      for (int c2 = 0; c2 < 3; ++c2)
+        face_normal_[3 * k + c2] = cr[c2] / two_area;
     }
-    s.normalize();
-    node_area_[i] = area;
-    for (int c = 0; c < 3; ++c)
-      node_normal_[3 * i + c] = s[c];
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      Vec3 s = Vec3::Zero();
+      double area = 0;
+      for (int k = node_face_start_[i]; k < node_face_start_[i + 1]; ++k) {
+        const int face = node_faces_[k];
+        s += face_area_[face] * Vec3(&face_normal_[3 * face]);
+        area += face_area_[face] / 3.0;
+      }
+      s.normalize();
+      node_area_[i] = area;
+      for (int c = 0; c < 3; ++c)
+        node_normal_[3 * i + c] = s[c];
+    }
   }
 
-  // 2. Candidates (rebuilt only past half the skin), then each node's closest facing face.
+  // 2. Candidates (rebuilt only past the skin or the turn), the frames of the faces in their lists,
+  // then each node's closest facing face.
   search_->update(xs_, face_normal_, node_normal_);
+  const auto active = search_->active_faces();
+  const int na = static_cast<int>(active.size());
+#pragma omp parallel for schedule(static) if (par)
+  for (int k = 0; k < na; ++k) {
+    const int face = active[k];
+    const auto& t = local_faces_[face];
+    face_frame(Vec3(&xs_[3 * t[0]]), Vec3(&xs_[3 * t[1]]), Vec3(&xs_[3 * t[2]]),
+               Vec3(&face_normal_[3 * face]), 2.0 * face_area_[face], &frame_[12 * face]);
+  }
   select_faces();
 
-  // 3. Penalty forces, gathered serially in node order (deterministic, no atomics).
-  std::fill(fc_.begin(), fc_.end(), 0.0);
+  // 3. Penalty forces, gathered serially in node order (deterministic, no atomics; the pairs are
+  // few). fc_ is still zero when the last step had no pair.
+  if (had_pairs_) std::fill(fc_.begin(), fc_.end(), 0.0);
   const double k_pass = 0.5 * k_n_;
   min_gap_ = kInf;
   energy_ = 0;
@@ -260,28 +279,38 @@ void Contact::add_forces(const SolidState& state, double /*t*/, double /*load_fa
     energy_ += 0.5 * k_pass * depth * depth * ref_node_area_[i];
     ++pairs_;
   }
-
-  // 4. Into the global force; per-node pressures and per-face forces for the diagnostics.
-  total_force_ = 0;
-  double p_max = 0;
-  for (int i = 0; i < n; ++i) {
-    const Vec3 fi(&fc_[3 * i]);
-    for (int c = 0; c < 3; ++c)
-      f[3 * nodes_[i] + c] += fi[c];
-    const double mag = fi.norm();
-    total_force_ += mag;
-    node_pressure_[i] = mag / node_area_[i];
-    p_max = std::max(p_max, node_pressure_[i]);
-  }
-  // A face gets a third of its area's share of each vertex's force: p_v A_face / 3.
-  for (std::size_t k = 0; k < nf; ++k) {
-    const auto& t = local_faces_[k];
-    face_force_[k] =
-        face_area_[k] / 3.0 * (node_pressure_[t[0]] + node_pressure_[t[1]] + node_pressure_[t[2]]);
-  }
-  max_pressure_run_ = std::max(max_pressure_run_, p_max);
   min_gap_run_ = std::min(min_gap_run_, min_gap_);
   pairs_max_run_ = std::max(pairs_max_run_, pairs_);
+  // No pair now or before: forces, pressures and face forces are all zero already.
+  const bool skip = pairs_ == 0 && !had_pairs_;
+  had_pairs_ = pairs_ > 0;
+  total_force_ = 0;
+  if (skip) return;
+
+    // 4. Into the global force; per-node pressures and per-face forces for the diagnostics (the
+    // sums in node order, after the parallel loops).
+#pragma omp parallel if (par)
+  {
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      for (int c = 0; c < 3; ++c)
+        f[3 * nodes_[i] + c] += fc_[3 * i + c];
+      node_pressure_[i] = Vec3(&fc_[3 * i]).norm() / node_area_[i];
+    }
+    // A face gets a third of its area's share of each vertex's force: p_v A_face / 3.
+#pragma omp for schedule(static)
+    for (std::size_t k = 0; k < nf; ++k) {
+      const auto& t = local_faces_[k];
+      face_force_[k] = face_area_[k] / 3.0 *
+                       (node_pressure_[t[0]] + node_pressure_[t[1]] + node_pressure_[t[2]]);
+    }
+  }
+  double p_max = 0;
+  for (int i = 0; i < n; ++i) {
+    total_force_ += node_pressure_[i] * node_area_[i];
+    p_max = std::max(p_max, node_pressure_[i]);
+  }
+  max_pressure_run_ = std::max(max_pressure_run_, p_max);
 }
 
 void Contact::results(std::map<std::string, double>& out) const {

@@ -39,8 +39,10 @@
 ///   - contact: {surface: inner, penalty: 2, offset: 0 cm, max_depth: 0.01 cm, facing: -0.3}
 ///   surface: the face set (default lumen; the generated tube's is "inner").
 ///   max_depth: default half the thinnest element layer under the surface (the smallest height of
-///   a surface face's tetrahedron over it): a wall is at least that thick, so a lumen face beyond
-///   the wall is never within reach.
+///   a surface face's tetrahedron over it: a wall is at least that thick, so a lumen face beyond
+///   the wall is never within reach), at most twice the smallest altitude h_min (deeper means the
+///   penalty has failed: with auto, a contact pressure above ~2.5 E_max on the worst mesh; a
+///   larger reach only widens the search). A node deeper than max_depth is let go.
 ///   facing: the largest n_node . n_face of a pair (default -0.3, normals more than 107 degrees
 ///   apart): closing walls meet nearly antiparallel (< -0.7), neighbours on a smooth or bent
 ///   surface stay near +1, and a sharp ridge of the wall is excluded topologically.
@@ -91,7 +93,8 @@ class Contact final : public SolidEffect {
   /// Sum over all surface nodes of |contact force| (dyn): both sides of a contact are counted,
   /// i.e. for two walls pressed together twice the force either exerts on the other.
   double total_force() const { return total_force_; }
-  /// The most negative d of the node-face pairs tested this step (cm; .inf when none).
+  /// The most negative signed distance of the step (cm): the smallest node_gap(), i.e. of each
+  /// node's selected face (its closest facing face within reach); .inf when no node has one.
   double min_signed_gap() const { return min_gap_; }
   /// The penalty potential, sum over pairs of 1/2 (k_n / 2) delta^2 A_node (erg).
   double contact_energy() const { return energy_; }
@@ -119,13 +122,14 @@ class Contact final : public SolidEffect {
   std::optional<ContactSearch> search_;  // built once the surface is known
 
   // Per-step work arrays (sized once).
-  std::vector<double> xs_, face_normal_, plane_, node_normal_, node_area_, fc_;
+  std::vector<double> xs_, face_normal_, frame_, node_normal_, node_area_, fc_;
   std::vector<std::array<double, 3>> node_w_;
   // Outputs.
   std::vector<double> face_force_, face_area_, node_pressure_, node_gap_;
   std::vector<int> node_face_;
   double total_force_ = 0, min_gap_ = 0, energy_ = 0;
   int pairs_ = 0;
+  bool had_pairs_ = true;  // the last step had a pair (or is the first): outputs to clear
   // Over the run.
   double max_pressure_run_ = 0, min_gap_run_;
   int pairs_max_run_ = 0;

@@ -33,6 +33,27 @@ inline PointTriangle project_point(const Vec3& x, const Vec3& a, const Vec3& b, 
   return r;
 }
 
+/// The same projection as three affine functions of x, prepared once per face and step (12
+/// doubles: n, n.a, u1, u1.a, u2, u2.a with u1 = (c-a) x n / |..|, u2 = n x (b-a) / |..|, so that
+/// d = n.x - n.a, w1 = u1.x - u1.a, w2 = u2.x - u2.a by the cyclic triple product). A node tests a
+/// face with one contiguous read and nine multiply-adds, and stops at the first failed test.
+inline void face_frame(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& n, double two_area,
+                       double* frame) {
+  const Vec3 u1 = (c - a).cross(n) / two_area, u2 = n.cross(b - a) / two_area;
+  for (int k = 0; k < 3; ++k) {
+    frame[k] = n[k];
+    frame[4 + k] = u1[k];
+    frame[8 + k] = u2[k];
+  }
+  frame[3] = n.dot(a);
+  frame[7] = u1.dot(a);
+  frame[11] = u2.dot(a);
+}
+
+inline double frame_dot(const double* row, const Vec3& x) {
+  return row[0] * x[0] + row[1] * x[1] + row[2] * x[2] - row[3];
+}
+
 /// Weights for spreading a reaction: the barycentrics clamped to [0, 1] and renormalised, so a
 /// foot point just outside an edge (within the tolerance) never pulls a vertex the wrong way and
 /// the weights still sum to 1 (linear momentum is conserved to round-off).

@@ -54,6 +54,7 @@ void ContactSearch::rebuild(std::span<const double> x, std::span<const double> f
   const std::size_t nf = faces_.size();
   if (n_ == 0 || nf == 0) {
     cand_.clear();
+    active_.clear();
     std::fill(cand_start_.begin(), cand_start_.end(), 0);
     return;
   }
@@ -161,6 +162,12 @@ void ContactSearch::rebuild(std::span<const double> x, std::span<const double> f
     }
     cand_start_[i + 1] = static_cast<int>(cand_.size());
   }
+  is_active_.assign(nf, 0);
+  for (int f : cand_)
+    is_active_[f] = 1;
+  active_.clear();
+  for (std::size_t f = 0; f < nf; ++f)
+    if (is_active_[f]) active_.push_back(static_cast<int>(f));
 }
 
 }  // namespace urosim::solid

@@ -43,6 +43,8 @@ class ContactSearch {
   std::span<const int> candidates(int i) const {
     return {cand_.data() + cand_start_[i], cand_.data() + cand_start_[i + 1]};
   }
+  /// Every face that is some node's candidate (increasing): the only faces a step must prepare.
+  std::span<const int> active_faces() const { return active_; }
   long rebuilds() const { return rebuilds_; }
   std::size_t num_candidates() const { return cand_.size(); }
   const Options& options() const { return o_; }
@@ -63,6 +65,8 @@ class ContactSearch {
   std::vector<int> cursor_;                            // fill positions of the counting sort
   std::vector<int> face_cells_;                        // 6 per face: cell index ranges
   std::vector<int> cand_start_, cand_;                 // CSR: node -> candidate faces
+  std::vector<int> active_;                            // faces in any list
+  std::vector<unsigned char> is_active_;
 };
 
 }  // namespace urosim::solid

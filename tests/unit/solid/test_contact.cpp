@@ -5,8 +5,8 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
-#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <numbers>
 
 #include "solid/effects/contact.hpp"
@@ -74,6 +74,12 @@ TEST(ContactKernel, ProjectionForceAndReaction) {
   for (int j = 0; j < 3; ++j)
     EXPECT_NEAR(pt.w[j], w[j], 1e-14);
   EXPECT_TRUE(pt.inside);
+  // The per-face frame the node loop uses gives the same d and barycentrics.
+  double frame[12];
+  face_frame(a, b, c, n, cr.norm(), frame);
+  EXPECT_NEAR(frame_dot(frame, x), pt.d, 1e-15);
+  EXPECT_NEAR(frame_dot(frame + 4, x), pt.w[1], 1e-14);
+  EXPECT_NEAR(frame_dot(frame + 8, x), pt.w[2], 1e-14);
 
   const double k = 2.5e6, area = 0.004;
   std::array<Vec3, 4> f;
@@ -279,6 +285,29 @@ TEST(ContactEffect, SqueezedLumenFindsBothSides) {
   const auto f2 = forces(c2, state_at(x));
   EXPECT_EQ(c2.search().rebuilds(), builds);
   EXPECT_EQ(f2, f);
+
+  // A moving squeeze: the top side slides across the bottom (0.0015 cm a step in x, 0.002 in z)
+  // and tilts (0.002 rad a step about x): lists kept across steps, rebuilt when
+  // the skin or the turn runs out, give bit for bit the forces of a fresh search at every step.
+  Contact kept = make_contact(model, "{surface: inner}");
+  const long builds_before = kept.search().rebuilds();
+  for (int k = 0; k < 60; ++k) {
+    auto xk = squeeze(X, inner, 0.3, depth * (1 + 0.3 * std::sin(0.3 * k)));
+    for (int v : inner)
+      if (X[3 * v + 1] > 0) {
+        xk[3 * v] += 0.0015 * k;
+        xk[3 * v + 1] += 0.002 * k * (X[3 * v + 2] - 1.0);
+        xk[3 * v + 2] += 0.002 * k;
+      }
+    const SolidState sk = state_at(xk);
+    Contact fresh = make_contact(model, "{surface: inner}");
+    ASSERT_EQ(forces(kept, sk), forces(fresh, sk)) << "step " << k;
+    EXPECT_EQ(kept.num_pairs(), fresh.num_pairs());
+  }
+  const long kept_builds = kept.search().rebuilds() - builds_before;
+  std::printf("moving squeeze: %ld rebuilds in 60 steps\n", kept_builds);
+  EXPECT_GT(kept_builds, 1);
+  EXPECT_LT(kept_builds, 50);
 }
 
 // (4) Dynamic closure through the solver: the free tube pinched between two "fingers", 20000 Ba
@@ -437,9 +466,9 @@ TEST(ContactEffect, DISABLED_PenaltyReport) {
 // range): run with --gtest_also_run_disabled_tests.
 TEST(ContactEffect, DISABLED_CostPerStep) {
   omp_set_num_threads(1);
-  using Clock = std::chrono::steady_clock;
-  auto ns_since = [](Clock::time_point t0) {
-    return std::chrono::duration<double, std::nano>(Clock::now() - t0).count();
+  // Process CPU time, not wall time: the machine is shared.
+  auto ns_since = [](std::clock_t t0) {
+    return 1e9 * static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
   };
   for (auto [around, along] : {std::pair{32, 30}, std::pair{100, 99}}) {
     const SolidModel model(spec_tube(around, 10.0, along), linear_wall(0.0));
@@ -450,19 +479,29 @@ TEST(ContactEffect, DISABLED_CostPerStep) {
           closed ? squeeze(model.mesh().x, inner, 0.3, 0.3 * c.max_depth()) : model.mesh().x;
       const SolidState s = state_at(x);
       std::vector<double> f(x.size());
-      auto t0 = Clock::now();
+      auto t0 = std::clock();
       c.add_forces(s, 0, 1, f);  // builds the lists
       const double first = ns_since(t0);
-      const int reps = 200;
-      t0 = Clock::now();
+      const int reps = 300;
+      t0 = std::clock();
       for (int k = 0; k < reps; ++k)
         c.add_forces(s, 0, 1, f);
       const double ns = ns_since(t0) / reps;
+      // Every step a rebuild: alternate with a copy moved rigidly by a whole skin.
+      SolidState moved = s;
+      for (std::size_t i = 0; i < moved.x.size(); i += 3)
+        moved.x[i] += c.search().options().skin;
+      const long builds = c.search().rebuilds();
+      t0 = std::clock();
+      for (int k = 0; k < reps / 10; ++k)
+        c.add_forces(k % 2 ? s : moved, 0, 1, f);
+      const double ns_rebuild = ns_since(t0) / (reps / 10);
+      EXPECT_EQ(c.search().rebuilds() - builds, reps / 10);
       std::printf(
           "%-6s %zu surface nodes, %zu candidates, %d pairs: %.0f ns per step (%.1f per node); "
-          "step with a rebuild %.0f ns\n",
+          "first step %.0f ns, a step with a rebuild %.0f ns\n",
           closed ? "closed" : "open", c.nodes().size(), c.search().num_candidates(), c.num_pairs(),
-          ns, ns / c.nodes().size(), first);
+          ns, ns / c.nodes().size(), first, ns_rebuild);
     }
   }
 }
