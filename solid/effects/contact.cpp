@@ -261,6 +261,7 @@ void Contact::add_forces(const SolidState& state, double /*t*/, double /*load_fa
   const double k_pass = 0.5 * k_n_;
   min_gap_ = kInf;
   energy_ = 0;
+  pair_force_ = 0;
   pairs_ = 0;
   std::array<Vec3, 4> pf;
   for (int i = 0; i < n; ++i) {
@@ -277,6 +278,7 @@ void Contact::add_forces(const SolidState& state, double /*t*/, double /*load_fa
         fc_[3 * t[j] + c] += pf[1 + j][c];
     }
     energy_ += 0.5 * k_pass * depth * depth * ref_node_area_[i];
+    pair_force_ += k_pass * depth * ref_node_area_[i];
     ++pairs_;
   }
   min_gap_run_ = std::min(min_gap_run_, min_gap_);

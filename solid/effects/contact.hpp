@@ -5,15 +5,14 @@
 /// tested against every face of it that is not its own or a neighbour's (faces sharing a node with
 /// the node's surface neighbours: contact at element scale is a fold, not a closure).
 ///
-/// A node is in contact with a face when
-///   - its signed distance d to the face's plane (along the face's current unit normal, positive
-///     on the lumen side) lies in (-max_depth, offset): penetrated, but not so deep that the face
-///     would be one behind the wall it should have met;
-///   - its foot point lies in the triangle (barycentrics >= -0.02);
-///   - the surfaces face each other: n_node . n_face < facing (n_node: the area-weighted mean
-///     normal of its surface faces, current configuration).
-/// Of the faces that pass, a node takes the closest one (smallest |d|: the closest-point
-/// projection; at an edge of the other side it would otherwise be pushed twice).
+/// Each step a node looks at the faces (contact_search.hpp: binned, Verlet lists) whose plane it
+/// lies within (-max_depth, offset + max_depth) of, d being the signed distance along the face's
+/// current unit normal (positive on the lumen side), whose triangle holds its foot point
+/// (barycentrics >= -0.02) and that face it: n_node . n_face < facing (n_node: the area-weighted
+/// mean normal of its surface faces, current configuration). Of these it takes the closest (the
+/// smallest |d|: the closest-point projection; across an edge of the other side it would otherwise
+/// be pushed twice), and is in contact when that d < offset: penetrated, or within the offset.
+/// Deeper than max_depth it is let go: the face would be one behind the wall it should have met.
 ///
 /// Force: a pair with depth delta = offset - d > 0 pushes the node with F = (k_n / 2) delta A_node
 /// along +n_face (A_node: a third of the reference areas of its surface faces) and the face's nodes
@@ -21,28 +20,33 @@
 /// symmetric pair (A's nodes into B's faces, B's into A's) carries half the penalty, so two walls
 /// pressed together by delta carry the traction k_n delta: k_n is the contact pressure per cm of
 /// penetration. The load ramp (load_factor) does not scale it: contact is a constraint, not a load.
+/// Forces are gathered serially in node order: any thread count gives the same bits.
 ///
 /// Penalty: `penalty: auto` (default) takes the stiffest k_n whose spring costs the undamped wall a
 /// quarter of its explicit step: omega_c^2 = omega_w^2 (1 / 0.75^2 - 1), omega_w = 2 c_p / h_min
 /// (the wall's P-wave limit, h_min its smallest altitude), omega_c^2 = 2 k_n max(A_node / m_node)
 /// (stable_time_step). It adapts to the mesh: where the smallest element lies inside the wall and
-/// the lumen nodes are heavy (the swept ureter: one element through the wall), k_n comes out ~17
-/// E_max / h_min; on a fine tube ~2. A number is a factor on k_ref = E_max / h_min (Ba/cm), E_max =
-/// 2 (1 + nu) x the largest shear modulus the wall can use (the table's maximum: the modulus the
-/// wall's own step assumes, so the cost of a given factor does not depend on the material). A
-/// `stiffness` in Ba/cm is not offered: the unit system has no pressure-per-length dimension. The
-/// penetration is p / k_n: with auto on the Mesh 4 ureter, 50 kPa sinks 3e-5 cm into the Fung wall
-/// (its E_max is 8.3 MPa) and 3e-3 cm into the linear 5 kPa wall (1.6% of its 0.17 cm).
+/// the lumen nodes are heavy (the Mesh 4 ureter: one element through the wall) k_n comes out at
+/// 11 E_max / h_min, on finer tubes 2-6. A number is a factor on k_ref = E_max / h_min (Ba/cm),
+/// E_max = 2 (1 + nu) x the largest shear modulus the wall can use (the table's maximum: the
+/// modulus the wall's own step assumes, so the step cost of a given factor does not depend on the
+/// material). A `stiffness` in Ba/cm is not offered: the unit system has no pressure-per-length
+/// dimension. The penetration is p / k_n: with auto on the Mesh 4 ureter, 50 kPa sinks 5e-5 cm into
+/// the Fung wall (E_max 8.3 MPa; 0.03% of its 0.17 cm) and 8e-3 cm (4.6%) into the linear 5 kPa
+/// wall, whose own strain at 50 kPa would be 10; the thesis's 20 mmHg sinks 4e-4 cm into the linear
+/// wall.
 ///
 /// Usage:
 ///   - contact: {}                                   # face set "lumen", penalty auto
 ///   - contact: {surface: inner, penalty: 2, offset: 0 cm, max_depth: 0.01 cm, facing: -0.3}
 ///   surface: the face set (default lumen; the generated tube's is "inner").
+///   penalty: auto or a factor on E_max / h_min (> 0).
+///   offset: contact engages this far before touching (default 0 cm, >= 0).
 ///   max_depth: default half the thinnest element layer under the surface (the smallest height of
 ///   a surface face's tetrahedron over it: a wall is at least that thick, so a lumen face beyond
 ///   the wall is never within reach), at most twice the smallest altitude h_min (deeper means the
 ///   penalty has failed: with auto, a contact pressure above ~2.5 E_max on the worst mesh; a
-///   larger reach only widens the search). A node deeper than max_depth is let go.
+///   larger reach only widens the search).
 ///   facing: the largest n_node . n_face of a pair (default -0.3, normals more than 107 degrees
 ///   apart): closing walls meet nearly antiparallel (< -0.7), neighbours on a smooth or bent
 ///   surface stay near +1, and a sharp ridge of the wall is excluded topologically.
@@ -93,6 +97,10 @@ class Contact final : public SolidEffect {
   /// Sum over all surface nodes of |contact force| (dyn): both sides of a contact are counted,
   /// i.e. for two walls pressed together twice the force either exerts on the other.
   double total_force() const { return total_force_; }
+  /// Sum of the pairs' forces F = (k_n / 2) delta A_node (dyn), each pair once: for two walls
+  /// pressed together the force either exerts on the other (total_force() / 2 when the normals are
+  /// opposite).
+  double pair_force() const { return pair_force_; }
   /// The most negative signed distance of the step (cm): the smallest node_gap(), i.e. of each
   /// node's selected face (its closest facing face within reach); .inf when no node has one.
   double min_signed_gap() const { return min_gap_; }
@@ -127,11 +135,11 @@ class Contact final : public SolidEffect {
   // Outputs.
   std::vector<double> face_force_, face_area_, node_pressure_, node_gap_;
   std::vector<int> node_face_;
-  double total_force_ = 0, min_gap_ = 0, energy_ = 0;
+  double total_force_ = 0, pair_force_ = 0, min_gap_ = 0, energy_ = 0;
   int pairs_ = 0;
   bool had_pairs_ = true;  // the last step had a pair (or is the first): outputs to clear
   // Over the run.
-  double max_pressure_run_ = 0, min_gap_run_;
+  double max_pressure_run_ = 0, min_gap_run_ = 0;
   int pairs_max_run_ = 0;
 };
 

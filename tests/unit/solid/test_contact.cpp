@@ -148,6 +148,8 @@ TEST(ContactEffect, TwoFacesPenaltyAndOutputs) {
               3 * 0.5 * 0.5 * c.penalty_stiffness() * depth * depth * area_b / 3,
               1e-12 * c.contact_energy());
   EXPECT_NEAR(c.total_force(), total_mag, 1e-12 * total_mag);
+  EXPECT_NEAR(c.pair_force(), 3 * fnode, 1e-12 * fnode);
+  EXPECT_NEAR(c.total_force(), 2 * c.pair_force(), 1e-12 * fnode);
   double face_sum = 0;
   for (double v : c.face_force())
     face_sum += v;
@@ -408,6 +410,29 @@ TEST(ContactEffect, TimeStepFollowsPenalty) {
   EXPECT_NEAR(c.stable_time_step() / undamped_model.stable_time_step(), 0.75, 1e-12);
   std::printf("auto: k_n %.4e Ba/cm = %.3f E/h_min\n", c.penalty_stiffness(),
               c.penalty_stiffness() / c1.penalty_stiffness());
+}
+
+// Above 4000 surface nodes the per-node loops run on threads: 1 and 2 threads give the same
+// forces and outputs bit for bit (each node writes its own slots; sums run in node order).
+TEST(ContactEffect, ThreadsGiveTheSameBits) {
+  const SolidModel model(spec_tube(64, 4.0, 63), linear_wall(0.0));
+  const auto& inner = model.mesh().node_sets.at("inner");
+  std::vector<std::vector<double>> f, p;
+  std::vector<double> total;
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    Contact c = make_contact(model, "{surface: inner}");
+    ASSERT_GE(c.nodes().size(), 4000u);
+    const auto x = squeeze(model.mesh().x, inner, 0.3, 0.3 * c.max_depth());
+    f.push_back(forces(c, state_at(x)));
+    p.emplace_back(c.face_force().begin(), c.face_force().end());
+    total.push_back(c.total_force());
+    EXPECT_GT(c.num_pairs(), 0);
+  }
+  omp_set_num_threads(1);
+  EXPECT_EQ(f[0], f[1]);
+  EXPECT_EQ(p[0], p[1]);
+  EXPECT_EQ(total[0], total[1]);
 }
 
 TEST(ContactEffect, RejectsBadKeys) {
