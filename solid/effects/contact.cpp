@@ -15,7 +15,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Barycentric slack of the foot point: closes the cracks at the convex edges of the other side,
 // where a node's foot would otherwise fall just outside both faces of the edge.
 constexpr double kInsideTolerance = 0.02;
-// Below this many surface nodes the selection loop runs on one thread (barrier cost).
+// Below this many surface nodes the per-node loops run on one thread (barrier cost).
 constexpr int kParallelNodes = 4000;
 // penalty: auto costs the undamped wall a quarter of its step: the penetration falls only as
 // 1 / (1 / (1 - cost)^2 - 1), and beyond about a third the contact would set the run's cost.

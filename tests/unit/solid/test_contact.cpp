@@ -441,6 +441,14 @@ TEST(ContactEffect, RejectsBadKeys) {
   EXPECT_THROW(make_contact(model, "{surface: inner, penalty: 0}"), InputError);
   EXPECT_THROW(make_contact(model, "{surface: inner, facing: 1.5}"), InputError);
   EXPECT_THROW(make_contact(model, "{}"), InputError);  // the tube has no face set "lumen"
+  EXPECT_THROW(make_contact(model, "{surface: inner, offset: -1 mm}"), InputError);
+  EXPECT_THROW(make_contact(model, "{surface: inner, max_depth: 0 cm}"), InputError);
+  const Contact c = make_contact(
+      model, "{surface: inner, penalty: 3, offset: 0.01 mm, max_depth: 0.1 mm, facing: -0.5}");
+  EXPECT_NEAR(c.penalty_stiffness() * model.min_altitude(), 3 * 50000.0, 1e-9 * 50000);
+  EXPECT_NEAR(c.offset(), 0.001, 1e-15);
+  EXPECT_NEAR(c.max_depth(), 0.01, 1e-15);
+  EXPECT_EQ(c.facing(), -0.5);
 }
 
 // The penalty's cost in time step and its penetration at 50 kPa on walls of about 0.17 cm (the
