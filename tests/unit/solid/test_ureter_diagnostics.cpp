@@ -11,6 +11,7 @@
 #include <numbers>
 
 #include "common/units.hpp"
+#include "solid/effects/contact.hpp"
 
 namespace urosim::solid {
 namespace {
@@ -264,6 +265,58 @@ TEST(UreterDiagnostics, PulseResultsAndFiles) {
   EXPECT_EQ(summary.yaml()["files"]["probes"].as<std::string>(), "probes.csv");
   EXPECT_TRUE(summary.yaml()["definitions"]["pulse_duration_s"].IsDefined());
   std::filesystem::remove_all(dir);
+}
+
+// The hook (find_contact) on the real contact effect: a tube whose lumen is squeezed flat through
+// itself by `depth` over its middle (|x| <= 0.05 cm, blending into a flattened ellipse towards the
+// sides; only lumen nodes move). The view spans the effect's faces, and a run without the effect
+// finds none. The probe in the middle reads a pressure of the order of the penalty's traction
+// k_n x depth: the patch is three nodes wide, so the partly loaded faces at its edges count their
+// whole area (about half of k_n depth here; the exact formula is tested on a fake view above).
+TEST(FindContact, ViewsTheContactEffect) {
+  TubeSpec t;
+  t.inner_radius = 0.1;
+  t.outer_radius = 0.25;
+  t.length = 2.0;
+  t.around = 16;
+  t.through = 2;
+  t.along = 10;
+  WallMaterial w;
+  w.poisson = 0.35;
+  w.shear_modulus = 50000.0 / (2 * 1.35);
+  w.density = 1.0;
+  const SolidModel model(generate_tube(t), w);
+  std::vector<std::unique_ptr<SolidEffect>> effects;
+  effects.push_back(std::make_unique<Contact>(
+      Node(YAML::Load("{surface: inner}"), "solid.effects.0.contact"), model));
+  const auto* contact = dynamic_cast<const Contact*>(effects.front().get());
+  SolidSolver solver(model, std::move(effects), 1e-6);
+  EXPECT_FALSE(find_contact(SolidSolver(model, {}, 1e-6)).has_value());
+
+  const double depth = 0.3 * contact->max_depth();
+  SolidState s = solver.state();
+  for (int v : model.mesh().node_sets.at("inner")) {
+    const double xv = s.x[3 * v], yv = s.x[3 * v + 1];
+    const double u = std::clamp((std::abs(xv) - 0.05) / 0.04, 0.0, 1.0);
+    const double b = 1 - u * u * (3 - 2 * u);
+    s.x[3 * v + 1] = (yv > 0 ? 1 : -1) * ((1 - b) * 0.3 * std::abs(yv) - b * 0.5 * depth);
+  }
+  std::vector<double> f(s.x.size(), 0.0);
+  solver.effects().front()->add_forces(s, 0.0, 1.0, f);
+  const auto view = find_contact(solver);
+  ASSERT_TRUE(view.has_value());
+  EXPECT_EQ(view->faces.size(), model.mesh().face_sets.at("inner").size());
+  EXPECT_EQ(view->face_force.size(), view->faces.size());
+  EXPECT_EQ(view->face_area.size(), view->faces.size());
+  EXPECT_NEAR(view->min_signed_gap, -depth, 1e-9);
+  EXPECT_GT(view->energy, 0);
+
+  UreterDiagnostics d(model.mesh(), read("output: {probes: [{name: mid, arc_length: 1 cm}]}"));
+  d.sample(0.0, s.x, view, {});
+  const double p = d.last_probe_pressures()[0], expected = contact->penalty_stiffness() * depth;
+  std::printf("probe %.4e Ba, k_n depth %.4e Ba\n", p, expected);
+  EXPECT_GT(p, 0.25 * expected);
+  EXPECT_LT(p, 1.5 * expected);
 }
 
 }  // namespace
