@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 
 #include "common/error.hpp"
 #include "common/field_writer.hpp"
@@ -20,7 +21,9 @@
 #include "common/scene.hpp"
 #include "common/summary.hpp"
 #include "solid/effects/registry.hpp"
+#include "solid/mesh_outputs.hpp"
 #include "solid/solid_setup.hpp"
+#include "solid/time_step_control.hpp"
 #include "solid/ureter_diagnostics.hpp"
 #include "solid/wall_diagnostics.hpp"
 
@@ -118,11 +121,16 @@ int run(const Args& args, Summary& summary, fs::path& out) {
 
   // 4. The stable time step (errata: P-wave speed, smallest altitude, damping included).
   const double c_mass = setup.quasi_static ? 0.0 : setup.mass_damping;
-  double limit = model.stable_time_step(c_mass);
+  double effects_limit = std::numeric_limits<double>::infinity();
   for (const auto& e : effects)
-    limit = std::min(limit, e->stable_time_step());
-  const double dt = setup.dt.value_or(setup.safety * limit);
-  UROSIM_CHECK(dt <= limit, "time.solid_dt: ", dt, " s is above the stable limit ", limit,
+    effects_limit = std::min(effects_limit, e->stable_time_step());
+  const double limit = std::min(model.stable_time_step(c_mass), effects_limit);
+  const TimeStepControl step_control(model, effects_limit, setup.safety, c_mass,
+                                     !setup.quasi_static && !setup.dt);
+  const double dt =
+      setup.dt.value_or(step_control.adaptive() ? step_control.initial() : setup.safety * limit);
+  UROSIM_CHECK(step_control.adaptive() || dt <= limit, "time.solid_dt: ", dt,
+               " s is above the stable limit ", limit,
                " s of this mesh and material (smallest altitude ", model.min_altitude(),
                " cm); use solid_dt <= ", limit, " s or auto");
   summary.set("time_step", "solid_dt", dt);
@@ -134,6 +142,7 @@ int run(const Args& args, Summary& summary, fs::path& out) {
   summary.set("mesh", "min_dihedral_deg", setup.quality.min_dihedral_deg);
   summary.set("mesh", "max_aspect_ratio", setup.quality.max_aspect_ratio);
   summary.set("mesh", "volume_cm3", setup.quality.total_volume);
+  write_mesh_outputs(out, setup, model.mesh(), summary);
   log_info("solid: ", model.num_tets(), " tets, ", model.num_nodes(), " nodes, dt ", dt,
            " s (limit ", limit, " s), ", setup.threads, " thread(s)");
 
@@ -224,16 +233,26 @@ int run(const Args& args, Summary& summary, fs::path& out) {
                          " steps (out-of-balance ", r.residual_ratio,
                          " of the external force); raise solid.solve.max_steps"));
   } else {
-    const long steps = static_cast<long>(std::ceil(setup.end_time / dt - 1e-9));
     Progress progress(setup.end_time, "t");
     const double ramp = setup.relaxation.ramp;
-    for (long k = 0; k < steps; ++k) {
-      solver.step(ramp > 0 ? std::min(1.0, (solver.state().time + dt) / ramp) : 1.0);
+    double min_dt = dt, max_dt = dt;
+    while (solver.state().time < setup.end_time * (1 - 1e-12)) {
+      solver.step(ramp > 0 ? std::min(1.0, (solver.state().time + solver.dt()) / ramp) : 1.0);
       record(solver);
       progress.update(solver.state().time, solver.state().step);
+      if (step_control.adaptive()) {
+        solver.set_dt(step_control.next(solver.element_stats(), solver.dt()));
+        min_dt = std::min(min_dt, solver.dt());
+        max_dt = std::max(max_dt, solver.dt());
+      }
     }
     progress.finish(solver.state().time, solver.state().step);
     summary.set("solve", "mode", std::string("dynamic"));
+    if (step_control.adaptive()) {
+      summary.set("time_step", "adaptive", true);
+      summary.set("time_step", "min_dt", min_dt);
+      summary.set("time_step", "max_dt", max_dt);
+    }
   }
   if (solver.state().step != last_fields_step) write_fields(fields, solver);
 

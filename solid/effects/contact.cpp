@@ -30,7 +30,13 @@ Contact::Contact(const Node& node, const SolidModel& model) {
 
   // 1. Penalty (see the header: E_max is the modulus the wall's own step assumes).
   const WallMaterial& mat = model.material();
-  const double g_max = mat.max_shear_modulus();
+  // A table's last row can be far stiffer than the strains a run reaches (the Fung wall: G
+  // rises 25x from eps 0.3 to 0.4); `modulus` names the stiffest Young's modulus in use instead.
+  const std::optional<double> modulus =
+      node.has("modulus") ? std::optional<double>(node.quantity("modulus", Dim::pressure))
+                          : std::nullopt;
+  UROSIM_CHECK(!modulus || *modulus > 0, node.path_of("modulus"), ": must be > 0 Ba");
+  const double g_max = modulus ? *modulus / (2.0 * (1.0 + mat.poisson)) : mat.max_shear_modulus();
   const double e_max = 2.0 * (1.0 + mat.poisson) * g_max;
   const double h_min = model.min_altitude();
   const double k_ref = e_max / h_min;
@@ -139,7 +145,7 @@ Contact::Contact(const Node& node, const SolidModel& model) {
     k_n_ = omega_c2 / (2.0 * area_per_mass);
   }
   dt_contact_ = 2.0 / std::sqrt(2.0 * k_n_ * area_per_mass);
-  dt_wall_ = model.stable_time_step();
+  dt_wall_ = model.stable_time_step(0.0, g_max);
   // Every face a tested pair can involve lies within |d| < offset + max_depth of the node, its
   // foot point within 4 x tolerance x its longest edge of the triangle (clamping and renormalising
   // the barycentrics moves them by at most 4 x tolerance in all). Lists live until a node has

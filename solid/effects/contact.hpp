@@ -41,6 +41,9 @@
 ///   - contact: {surface: inner, penalty: 2, offset: 0 cm, max_depth: 0.01 cm, facing: -0.3}
 ///   surface: the face set (default lumen; the generated tube's is "inner").
 ///   penalty: auto or a factor on E_max / h_min (> 0).
+///   modulus: E_max, the stiffest Young's modulus the wall uses (default: the material's, for a
+///   table its last row); a modulus table that the run never climbs to its end names it here
+///   so that the penalty and its time step follow the strains the run reaches.
 ///   offset: contact engages this far before touching (default 0 cm, >= 0).
 ///   max_depth: default half the thinnest element layer under the surface (the smallest height of
 ///   a surface face's tetrahedron over it: a wall is at least that thick, so a lumen face beyond

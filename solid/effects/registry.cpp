@@ -1,6 +1,7 @@
 #include "solid/effects/registry.hpp"
 
 #include "common/error.hpp"
+#include "solid/effects/contact.hpp"
 #include "solid/effects/contraction.hpp"
 #include "solid/effects/external_pressure.hpp"
 #include "solid/effects/fixed_nodes.hpp"
@@ -28,6 +29,7 @@ constexpr Entry kEffects[] = {
     {"external_pressure", &make<ExternalPressure>},
     {"gravity", &make<Gravity>},
     {"prescribed_motion", &make<PrescribedMotion>},
+    {"contact", &make<Contact>},
     {"contraction", &make<Contraction>},
     {"intra_abdominal_pressure", &make<IntraAbdominalPressure>},
 };

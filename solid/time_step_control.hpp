@@ -1,0 +1,50 @@
+#pragma once
+/// The step of a dynamic run with `solid_dt: auto`. A linear wall keeps one step, the limit of
+/// SolidModel::stable_time_step. A modulus table's last row can be far stiffer than anything a run
+/// reaches (the Fung wall: G rises 25x from eps 0.3 to 0.4), so its step follows the stiffest
+/// modulus in use, as dynamic relaxation's does: the table's largest G up to 1.2 x the largest
+/// equivalent strain + 0.02, every step; it grows by at most 1% a step and shrinks at once.
+/// Central differences with a varying step stay second order when it varies slowly, and the
+/// energy balance stays exact (each step's work uses its own dt).
+#include <algorithm>
+#include <limits>
+
+#include "solid/solid_model.hpp"
+
+namespace urosim::solid {
+
+class TimeStepControl {
+ public:
+  /// `effects_limit`: the smallest SolidEffect::stable_time_step (s); `adaptive`: a table wall with
+  /// dt auto in a dynamic run.
+  TimeStepControl(const SolidModel& model, double effects_limit, double safety, double mass_damping,
+                  bool adaptive)
+      : model_(model),
+        effects_limit_(effects_limit),
+        safety_(safety),
+        c_(mass_damping),
+        adaptive_(adaptive && model.material().table.has_value()) {}
+
+  bool adaptive() const { return adaptive_; }
+  /// The first step (s).
+  double initial() const { return limit(0.0); }
+  /// The step after one whose elements reached `stats`, from the current step `dt` (s).
+  double next(const ElementStats& stats, double dt) const {
+    if (!adaptive_) return dt;
+    const auto& eps = stats.eps_eq;
+    const double eps_max = eps.empty() ? 0.0 : *std::max_element(eps.begin(), eps.end());
+    return std::min(limit(eps_max), 1.01 * dt);
+  }
+
+ private:
+  double limit(double eps_max) const {
+    const double g = adaptive_ ? model_.material().table->max_modulus_up_to(1.2 * eps_max + 0.02)
+                               : model_.material().max_shear_modulus();
+    return safety_ * std::min(effects_limit_, model_.stable_time_step(c_, g));
+  }
+  const SolidModel& model_;
+  double effects_limit_, safety_, c_;
+  bool adaptive_;
+};
+
+}  // namespace urosim::solid
