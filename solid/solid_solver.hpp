@@ -35,7 +35,8 @@ class SolidSolver {
   void set_velocities(std::span<const double> v);
 
   double dt() const { return dt_; }
-  /// Changes the step from the next step on (dynamic relaxation's fictitious time only).
+  /// Changes the step from the next step on (dynamic relaxation's fictitious time; the adaptive
+  /// step of a table wall, TimeStepControl).
   void set_dt(double dt) { dt_ = dt; }
   const Balance& balance() const { return balance_; }
   const ElementStats& element_stats() const { return stats_; }
