@@ -2,13 +2,14 @@
 # urosim benchmarks (see tests/bench/README.md). Called by `./run bench [NAME]`.
 #   tests/bench/run_bench.sh BUILD_DIR [NAME]   NAME empty = every benchmark
 # Tables are printed and written to out/bench/<NAME>.md and .csv (out/ is git-ignored).
-# Extra arguments after NAME go to the benchmark (solid: --quick, --meshes 0,1, --no-peer, --reps N).
+# Extra arguments after NAME go to the benchmark (solid: --quick, --meshes 0,1, --no-peer, --reps N;
+# ureter: --reps N, --threads 1,2, --passage).
 set -euo pipefail
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 ROOT="$(cd "$HERE/../.." && pwd)"
 PY=/usr/bin/python3
 OUT="${UROSIM_BENCH_OUT:-$ROOT/out/bench}"
-NAMES=(solid)
+NAMES=(solid ureter)
 
 [ $# -ge 1 ] || { echo "usage: run_bench.sh BUILD_DIR [NAME]; names: ${NAMES[*]}" >&2; exit 2; }
 BUILD="$(cd "$1" 2>/dev/null && pwd)" || { echo "run_bench: build dir '$1' not found" >&2; exit 2; }
@@ -39,8 +40,15 @@ bench_solid() {
   "$PY" "$HERE/solid_bench.py" --build "$BUILD" --out "$OUT" "${EXTRA[@]}"
 }
 
+bench_ureter() {
+  [ -x "$BUILD/solid/solid" ] || { echo "run_bench: $BUILD/solid/solid missing; build: cmake --build $BUILD --target solid" >&2; exit 2; }
+  mkdir -p "$OUT"
+  "$PY" "$HERE/ureter_bench.py" --build "$BUILD" --out "$OUT" "${EXTRA[@]}"
+}
+
 case "$NAME" in
   "") for n in "${NAMES[@]}"; do "bench_$n"; done ;;
   solid) bench_solid ;;
+  ureter) bench_ureter ;;
   *) echo "run_bench: unknown benchmark '$NAME'; accepted: ${NAMES[*]} (or none for all)" >&2; exit 2 ;;
 esac
