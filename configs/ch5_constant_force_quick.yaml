@@ -1,6 +1,7 @@
 # The quick variant of ch5_constant_force.yaml, for a quick look and the tests: a 6 cm segment of the default
 # ureter around its middle (arc length 8.3-14.3 cm), one pulse passing the probe at its centre,
-# Mesh 5's cross-section. Otherwise that scene, whose description follows.
+# Mesh 5's 20 points around on 3 layers through the wall. Otherwise that scene, whose
+# description follows.
 #
 # Thesis 5.3.1 and 5.5.2: peristalsis as a constant radial load in a window of 4 cm (5.5.2; Table
 # 5.1 says 3 cm) moving at 3.5 cm/s (Eqs 5.1-5.11, centre from the initial coordinates), along the
@@ -33,6 +34,7 @@ solid:
   mesh:
     generate: ureter
     resolution: mesh5
+    layers: 3          # two elements through the wall: one locks in bending and the lumen stays open
     segment: [8.3 cm, 14.3 cm]
     element_size: 0.7 cm
     centerline: geometry/centerline_default.csv

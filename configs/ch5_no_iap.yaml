@@ -35,6 +35,7 @@ solid:
   mesh:
     generate: ureter
     resolution: mesh4
+    layers: 3          # two elements through the wall: one locks in bending and the lumen stays open
     element_size: 0.7 cm
     centerline: geometry/centerline_default.csv
     cross_section: {shape: star, points: 5, lumen_area: 2 mm2, depth: 0.4, outer_radius: 0.25 cm,

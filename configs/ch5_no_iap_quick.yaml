@@ -1,6 +1,7 @@
 # The quick variant of ch5_no_iap.yaml, for a quick look and the tests: a 6 cm segment of the default
 # ureter around its middle (arc length 8.3-14.3 cm), one pulse passing the probe at its centre,
-# Mesh 5's cross-section. Otherwise that scene, whose description follows.
+# Mesh 5's 20 points around on 3 layers through the wall. Otherwise that scene, whose
+# description follows.
 #
 # Thesis 5.5.1 (Fig 5.3a): ch5_time_window.yaml without the intra-abdominal pressure, so nothing
 # holds the ureter in place: the section centres drift (max_centre_drift_cm), to set beside
@@ -38,6 +39,7 @@ solid:
   mesh:
     generate: ureter
     resolution: mesh5
+    layers: 3          # two elements through the wall: one locks in bending and the lumen stays open
     segment: [8.3 cm, 14.3 cm]
     element_size: 0.7 cm
     centerline: geometry/centerline_default.csv
