@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "common/error.hpp"
+#include "common/geometry/number_rows.hpp"
 
 namespace urosim::geometry {
 
@@ -172,34 +173,17 @@ Centerline::Centerline(std::vector<Vector3d> points, const std::string& source,
 }
 
 Centerline Centerline::read_csv(const fs::path& file, const Vector3d& u_hint) {
-  UROSIM_CHECK(fs::exists(file), file.string(), ": centre line file not found");
-  std::ifstream in(file);
-  UROSIM_CHECK(in.good(), file.string(), ": cannot read the centre line file");
   std::vector<Vector3d> points;
-  std::vector<int> lines;
-  std::string line;
-  for (int number = 1; std::getline(in, line); ++number) {
-    std::string body = line.substr(0, line.find('#'));
-    std::replace(body.begin(), body.end(), ',', ' ');
-    std::istringstream fields(body);
-    std::vector<double> values;
-    bool ok = true;
-    for (std::string token; fields >> token;) {
-      char* end = nullptr;
-      const double x = std::strtod(token.c_str(), &end);
-      ok = ok && *end == '\0' && std::isfinite(x);
-      values.push_back(x);
-    }
-    if (values.empty() && ok) continue;  // blank or comment line
-    UROSIM_CHECK(ok && values.size() == 3, file.string(), ":", number,
-                 ": expected 'x, y, z' (three finite numbers, cm), got '", line, "'");
-    const Vector3d p(values[0], values[1], values[2]);
+  int previous_line = 0;
+  for (const NumberRow& row :
+       read_number_rows(file, "centre line file", 3, "'x, y, z' (three finite numbers, cm)")) {
+    const Vector3d p(row.values[0], row.values[1], row.values[2]);
     // Named here by line: the spline would divide by the zero chord.
     UROSIM_CHECK(points.empty() || (p - points.back()).norm() > 1e-12 * (1.0 + p.norm()),
-                 file.string(), ":", number, ": duplicate of the point on line ", lines.back(),
+                 file.string(), ":", row.line, ": duplicate of the point on line ", previous_line,
                  " (", p.x(), ", ", p.y(), ", ", p.z(), "); accepted: distinct consecutive points");
     points.push_back(p);
-    lines.push_back(number);
+    previous_line = row.line;
   }
   return Centerline(std::move(points), file.string(), u_hint);
 }

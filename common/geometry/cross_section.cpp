@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "common/error.hpp"
+#include "common/geometry/number_rows.hpp"
 #include "common/scene.hpp"
 
 namespace urosim::geometry {
@@ -87,28 +88,10 @@ std::pair<int, double> ray_crossing(const std::vector<Vector2d>& v, const Vector
 }
 
 std::vector<std::pair<int, Vector2d>> read_uv_csv(const fs::path& file) {
-  UROSIM_CHECK(fs::exists(file), file.string(), ": contour file not found");
-  std::ifstream in(file);
-  UROSIM_CHECK(in.good(), file.string(), ": cannot read the contour file");
   std::vector<std::pair<int, Vector2d>> rows;
-  std::string line;
-  for (int number = 1; std::getline(in, line); ++number) {
-    std::string body = line.substr(0, line.find('#'));
-    std::replace(body.begin(), body.end(), ',', ' ');
-    std::istringstream fields(body);
-    std::vector<double> values;
-    bool ok = true;
-    for (std::string token; fields >> token;) {
-      char* end = nullptr;
-      const double x = std::strtod(token.c_str(), &end);
-      ok = ok && *end == '\0' && std::isfinite(x);
-      values.push_back(x);
-    }
-    if (values.empty() && ok) continue;  // blank or comment line
-    UROSIM_CHECK(ok && values.size() == 2, file.string(), ":", number,
-                 ": expected 'u, v' (two finite numbers, cm), got '", line, "'");
-    rows.emplace_back(number, Vector2d(values[0], values[1]));
-  }
+  for (const NumberRow& row :
+       read_number_rows(file, "contour file", 2, "'u, v' (two finite numbers, cm)"))
+    rows.emplace_back(row.line, Vector2d(row.values[0], row.values[1]));
   return rows;
 }
 
