@@ -31,13 +31,15 @@ SolidModel::SolidModel(TetMesh mesh, WallMaterial material)
   const int ne = num_tets(), nn = num_nodes();
   ref_.resize(ne);
   mass_.assign(nn, 0.0);
+  altitude_.resize(ne);
   min_altitude_ = std::numeric_limits<double>::max();
   std::vector<int> count(nn + 1, 0);
   for (int e = 0; e < ne; ++e) {
     const auto& t = mesh_.tets[e];
     const auto p = corners(mesh_.x, t);
     ref_[e] = make_reference(p);
-    min_altitude_ = std::min(min_altitude_, tet_min_altitude(p, ref_[e].volume));
+    altitude_[e] = tet_min_altitude(p, ref_[e].volume);
+    min_altitude_ = std::min(min_altitude_, altitude_[e]);
     for (int a = 0; a < 4; ++a) {
       mass_[t[a]] += 0.25 * material_.density * ref_[e].volume;
       ++count[t[a] + 1];
@@ -148,12 +150,12 @@ SolidModel::ElementFields SolidModel::element_fields(std::span<const double> x,
   return out;
 }
 
-double SolidModel::stable_time_step(double mass_damping, double G) const {
+double SolidModel::stable_time_step_of(double h, double mass_damping, double G) const {
   const double nu = material_.poisson;
   const double lambda = 2.0 * G * nu / (1.0 - 2.0 * nu);
   const double modulus = lambda + 2.0 * G;  // P-wave modulus
   const double cp = std::sqrt(modulus / material_.density);
-  const double omega_max = 2.0 * cp / min_altitude_;
+  const double omega_max = 2.0 * cp / h;
   // Eq 2.45's 2 mu D gives the P wave a viscosity 2 mu, i.e. a damping ratio mu omega / modulus.
   const double xi = material_.damping * omega_max / modulus + 0.5 * mass_damping / omega_max;
   return 2.0 / omega_max * (std::sqrt(1.0 + xi * xi) - xi);

@@ -52,8 +52,14 @@ class SolidModel {
     return stable_time_step(mass_damping, material_.max_shear_modulus());
   }
   /// The same limit for a wall whose stiffest element has shear modulus G.
-  double stable_time_step(double mass_damping, double shear_modulus) const;
+  double stable_time_step(double mass_damping, double shear_modulus) const {
+    return stable_time_step_of(min_altitude_, mass_damping, shear_modulus);
+  }
+  /// The limit of one element of smallest altitude h (cm) and shear modulus G (Ba).
+  double stable_time_step_of(double h, double mass_damping, double shear_modulus) const;
   double min_altitude() const { return min_altitude_; }
+  /// Each element's smallest reference altitude (cm).
+  std::span<const double> altitudes() const { return altitude_; }
 
  private:
   template <bool kTable, bool kDamped>
@@ -64,6 +70,7 @@ class SolidModel {
   WallMaterial material_;
   std::vector<TetReference> ref_;
   std::vector<double> mass_;
+  std::vector<double> altitude_;
   double min_altitude_ = 0;
   // Node -> (element * 4 + local) slots, CSR; element forces live in element_force_.
   std::vector<int> node_slot_start_, node_slots_;

@@ -50,6 +50,9 @@ ShearModulusTable::ShearModulusTable(std::vector<double> strains, std::vector<do
     const std::string err = row_error(eps_[i], g_[i], i ? &eps_[i - 1] : nullptr);
     UROSIM_CHECK(err.empty(), "shear-modulus table, row ", i + 1, ": ", err);
   }
+  running_max_.resize(g_.size());
+  for (std::size_t i = 0; i < g_.size(); ++i)
+    running_max_[i] = i ? std::max(running_max_[i - 1], g_[i]) : g_[i];
 }
 
 ShearModulusTable ShearModulusTable::from_csv(const std::filesystem::path& file) {
@@ -117,10 +120,9 @@ double ShearModulusTable::max_modulus() const {
 
 double ShearModulusTable::max_modulus_up_to(double eps) const {
   bool clamped = false;
-  double g = (*this)(eps, clamped);
-  for (std::size_t k = 0; k < eps_.size() && eps_[k] <= eps; ++k)
-    g = std::max(g, g_[k]);
-  return g;
+  const double g = (*this)(eps, clamped);
+  const auto rows = std::upper_bound(eps_.begin(), eps_.end(), eps) - eps_.begin();
+  return rows > 0 ? std::max(g, running_max_[rows - 1]) : g;
 }
 
 double ShearModulusTable::min_modulus() const {

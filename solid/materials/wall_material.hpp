@@ -27,6 +27,7 @@ class ShearModulusTable {
 
  private:
   std::vector<double> eps_, g_;
+  std::vector<double> running_max_;  // max of g_[0..k]: max_modulus_up_to in O(log n)
 };
 
 /// Material constants. E = 2 G (1 + nu) with nu fixed; a table, when present, replaces G.

@@ -1,0 +1,88 @@
+// The adaptive step of a table wall (solid/time_step_control.hpp): the table's running maximum,
+// and the element-by-element limit against its definition, evaluated independently.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "solid/mesh.hpp"
+#include "solid/time_step_control.hpp"
+
+namespace urosim::solid {
+namespace {
+
+// The O(log n) running maximum must equal the scan it replaced at every strain, on a table that
+// is not monotone (a softening row must not lower the bound).
+TEST(TimeStepControl, RunningMaximumEqualsScan) {
+  const std::vector<double> eps{0.01, 0.05, 0.1, 0.2, 0.3};
+  const std::vector<double> g{1000.0, 3000.0, 2000.0, 9000.0, 4000.0};
+  const ShearModulusTable t(eps, g);
+  for (double e = 0.0; e <= 0.4; e += 0.0037) {
+    bool clamped = false;
+    double scan = t(e, clamped);
+    for (std::size_t k = 0; k < eps.size() && eps[k] <= e; ++k)
+      scan = std::max(scan, g[k]);
+    EXPECT_DOUBLE_EQ(t.max_modulus_up_to(e), scan) << "eps " << e;
+  }
+}
+
+SolidModel fung_tube() {
+  TubeSpec s;
+  s.inner_radius = 0.1;
+  s.outer_radius = 0.25;
+  s.length = 1.0;
+  s.around = 12;
+  s.through = 3;
+  s.along = 4;
+  WallMaterial w;
+  w.poisson = 0.35;
+  w.density = 1.0;
+  w.damping = 1.0;
+  std::vector<double> eps, g;
+  for (int k = 0; k <= 40; ++k) {  // the Fung law of configs/materials/ureter_fung.csv
+    const double e = 0.01 * k + 0.0025;
+    eps.push_back(e);
+    g.push_back(183.776 * (std::exp(24.5122 * e) - 1.0) / (2.0 * 1.35 * e));
+  }
+  w.table = ShearModulusTable(eps, g);
+  return SolidModel(generate_tube(s), w);
+}
+
+// Each element's limit with its own altitude and strain, the smallest of them, times the safety
+// factor; the one strained element is not the thinnest, so the step beats the old bound (the
+// stiffest G on the thinnest element) and still respects the strained element's own limit.
+TEST(TimeStepControl, ElementByElementLimit) {
+  const SolidModel model = fung_tube();
+  const double safety = 0.9;
+  const TimeStepControl control(model, 1.0, safety, 0.0, true);
+  ASSERT_TRUE(control.adaptive());
+  const auto h = model.altitudes();
+  const int n = model.num_tets();
+  const int thickest = static_cast<int>(std::max_element(h.begin(), h.end()) - h.begin());
+  ElementStats stats;
+  stats.eps_eq.assign(n, 0.01);
+  stats.eps_eq[thickest] = 0.3;
+
+  const auto& table = *model.material().table;
+  double expected = 1e300;
+  for (int e = 0; e < n; ++e) {
+    const double g = table.max_modulus_up_to(1.2 * stats.eps_eq[e] + 0.02);
+    const double nu = 0.35, lambda = 2 * g * nu / (1 - 2 * nu), m = lambda + 2 * g;
+    const double omega = 2 * std::sqrt(m) / h[e];  // density 1
+    const double xi = model.material().damping * omega / m;
+    expected = std::min(expected, 2 / omega * (std::sqrt(1 + xi * xi) - xi));
+  }
+  expected *= safety;
+  const double dt = control.next(stats, 1.0);  // no growth cap at a previous step of 1 s
+  EXPECT_NEAR(dt, expected, 1e-12 * expected);
+  const double old_bound =
+      safety * model.stable_time_step(0.0, table.max_modulus_up_to(1.2 * 0.3 + 0.02));
+  EXPECT_GT(dt, old_bound);
+  EXPECT_LE(dt, safety * model.stable_time_step_of(h[thickest], 0.0,
+                                                   table.max_modulus_up_to(1.2 * 0.3 + 0.02)));
+  // Growth is capped at 1% a step; a shrink is taken at once.
+  EXPECT_DOUBLE_EQ(control.next(stats, 0.5 * dt), 0.505 * dt);
+}
+
+}  // namespace
+}  // namespace urosim::solid
