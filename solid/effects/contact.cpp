@@ -50,6 +50,9 @@ Contact::Contact(const Node& node, const SolidModel& model) {
   max_depth_ = node.quantity("max_depth", Dim::length, 0.0);
   UROSIM_CHECK(!max_depth_given || max_depth_ > 0, node.path_of("max_depth"), ": ", max_depth_,
                " cm must be > 0");
+  damping_ = node.quantity("damping", Dim::none, 0.0);
+  UROSIM_CHECK(damping_ >= 0 && damping_ < 1, node.path_of("damping"), ": ", damping_,
+               " must lie in [0, 1): a fraction of the contact pair's critical damping");
   facing_ = node.quantity("facing", Dim::none, -0.3);
   UROSIM_CHECK(facing_ > -1 && facing_ < 1, node.path_of("facing"), ": ", facing_,
                " must lie in (-1, 1): the largest n_node . n_face of a contact pair");
@@ -144,7 +147,17 @@ Contact::Contact(const Node& node, const SolidModel& model) {
     const double omega_c2 = omega_w * omega_w * (1.0 / (keep * keep) - 1.0);
     k_n_ = omega_c2 / (2.0 * area_per_mass);
   }
-  dt_contact_ = 2.0 / std::sqrt(2.0 * k_n_ * area_per_mass);
+  // Central differences with damping ratio xi at omega: omega dt <= 2 (sqrt(1 + xi^2) - xi).
+  dt_contact_ = 2.0 / std::sqrt(2.0 * k_n_ * area_per_mass) *
+                (std::sqrt(1.0 + damping_ * damping_) - damping_);
+  // A fraction of the pair's critical damping 2 sqrt(k m_eff): k = (k_n / 2) A_i per pass and
+  // m_eff = m_i / 2 (a node against a face of like nodes).
+  if (damping_ > 0) {
+    pair_damping_.resize(n);
+    for (int i = 0; i < n; ++i)
+      pair_damping_[i] =
+          2.0 * damping_ * std::sqrt(0.5 * k_n_ * ref_node_area_[i] * 0.5 * mass[nodes_[i]]);
+  }
   dt_wall_ = model.stable_time_step(0.0, g_max);
   // Every face a tested pair can involve lies within |d| < offset + max_depth of the node, its
   // foot point within 4 x tolerance x its longest edge of the triangle (clamping and renormalising
@@ -276,8 +289,18 @@ void Contact::add_forces(const SolidState& state, double /*t*/, double /*load_fa
     if (node_face_[i] < 0 || depth <= 0) continue;
     const int face = node_face_[i];
     const auto& t = local_faces_[face];
-    pair_forces(k_pass, depth, ref_node_area_[i], Vec3(&face_normal_[3 * face]),
-                reaction_weights(node_w_[i]), pf);
+    const Vec3 normal(&face_normal_[3 * face]);
+    const auto weights = reaction_weights(node_w_[i]);
+    double magnitude = k_pass * depth * ref_node_area_[i];
+    if (damping_ > 0) {
+      // Normal contact damping on the approach velocity (v at t - dt/2, as the wall's own
+      // damping), never pulling the surfaces together: contact does not glue.
+      Vec3 v_rel(&state.v[3 * nodes_[i]]);
+      for (int j = 0; j < 3; ++j)
+        v_rel -= weights[j] * Vec3(&state.v[3 * nodes_[t[j]]]);
+      magnitude = std::max(0.0, magnitude - pair_damping_[i] * v_rel.dot(normal));
+    }
+    pair_forces(magnitude, normal, weights, pf);
     for (int c = 0; c < 3; ++c) {
       fc_[3 * i + c] += pf[0][c];
       for (int j = 0; j < 3; ++j)

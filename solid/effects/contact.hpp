@@ -45,6 +45,12 @@
 ///   table its last row); a modulus table that the run never climbs to its end names it here
 ///   so that the penalty and its time step follow the strains the run reaches.
 ///   offset: contact engages this far before touching (default 0 cm, >= 0).
+///   damping: normal contact damping, a fraction of each pair's critical damping (default 0, in
+///   [0, 1); LS-DYNA's VDC): F = max(0, k delta A - c v_n), v_n the node's normal velocity
+///   relative to the face, c = damping x 2 sqrt((k_n / 2) A_i m_i / 2). It damps the chatter of
+///   a penalty spring struck by a closing wall and never holds surfaces together; it removes
+///   energy only while surfaces move against each other, and the step shrinks by
+///   sqrt(1 + damping^2) - damping.
 ///   max_depth: default half the thinnest element layer under the surface (the smallest height of
 ///   a surface face's tetrahedron over it: a wall is at least that thick, so a lumen face beyond
 ///   the wall is never within reach), at most twice the smallest altitude h_min (deeper means the
@@ -128,7 +134,8 @@ class Contact final : public SolidEffect {
   std::vector<int> nodes_;
   std::vector<int> node_face_start_, node_faces_;  // CSR: node -> incident faces
   std::vector<double> ref_node_area_;              // cm^2
-  double k_n_ = 0, offset_ = 0, max_depth_ = 0, facing_ = -0.3;
+  double k_n_ = 0, offset_ = 0, max_depth_ = 0, facing_ = -0.3, damping_ = 0;
+  std::vector<double> pair_damping_;  // per surface node (dyn s/cm), with damping > 0
   double dt_wall_ = 0, dt_contact_ = 0;
   std::optional<ContactSearch> search_;  // built once the surface is known
 

@@ -70,12 +70,18 @@ inline std::array<double, 3> reaction_weights(const std::array<double, 3>& w) {
 /// (cm^2) under penalty `k` (Ba/cm, per pass) gets F = k depth area (dyn) along +n (out of the
 /// face's solid); the face's nodes get -F n split by `weights`. Writes 4 force vectors: the node's
 /// and the three vertices'. Their sum is F n (1 - sum weights) = 0 to round-off.
-inline void pair_forces(double k, double depth, double area, const Vec3& n,
-                        const std::array<double, 3>& weights, std::array<Vec3, 4>& out) {
-  const Vec3 f = (k * depth * area) * n;
+/// The pair of a given normal force F (dyn) along +n on the node, -F n split by `weights`.
+inline void pair_forces(double force, const Vec3& n, const std::array<double, 3>& weights,
+                        std::array<Vec3, 4>& out) {
+  const Vec3 f = force * n;
   out[0] = f;
   for (int j = 0; j < 3; ++j)
     out[1 + j] = -weights[j] * f;
+}
+
+inline void pair_forces(double k, double depth, double area, const Vec3& n,
+                        const std::array<double, 3>& weights, std::array<Vec3, 4>& out) {
+  pair_forces(k * depth * area, n, weights, out);
 }
 
 }  // namespace urosim::solid

@@ -171,6 +171,48 @@ TEST(ContactEffect, TwoFacesPenaltyAndOutputs) {
   EXPECT_NEAR(r.at("contact_min_signed_gap_cm"), -depth, 1e-15);
 }
 
+// Contact damping on the same pair: B's nodes approaching A's face at 1 cm/s get c = damping x
+// 2 sqrt((k_n / 2) A_i m_i / 2) more; separating, less, and never a pull (clamped at zero); the
+// pair still sums to zero; the penalty's step shrinks by sqrt(1 + d^2) - d.
+TEST(ContactEffect, DampingOpposesTheNormalVelocityAndNeverPulls) {
+  TetMesh m;
+  m.x = {0,   0,   0,   1,   0,   0,   0,   1,   0,   0.2,  0.2,  -1,
+         0.2, 0.2, 0.1, 0.4, 0.2, 0.1, 0.2, 0.4, 0.1, 0.25, 0.25, 1.1};
+  m.tets = {{0, 2, 1, 3}, {4, 5, 6, 7}};
+  m.face_sets["lumen"] = {{0, 1, 2}, {4, 6, 5}};
+  const SolidModel model(m, linear_wall(0.0));
+  const double d = 0.3;
+  Contact plain = make_contact(model, "{max_depth: 0.05 cm}");
+  Contact damped = make_contact(model, "{max_depth: 0.05 cm, damping: 0.3}");
+  EXPECT_NEAR(damped.penalty_time_step() / plain.penalty_time_step(), std::sqrt(1 + d * d) - d,
+              1e-14);
+  auto x = m.x;
+  const double depth = 0.01;
+  for (int v : {4, 5, 6})
+    x[3 * v + 2] = -depth;
+  SolidState s = state_at(x);
+  for (int v : {4, 5, 6})
+    s.v[3 * v + 2] = -1.0;  // approaching A's face (its normal is +z)
+  const auto f = forces(damped, s);
+  const double area_b = 0.5 * 0.2 * 0.2, k = 0.5 * damped.penalty_stiffness();
+  const double spring = k * depth * area_b / 3;
+  double total = 0, total_mag = 0;
+  for (int v : {4, 5, 6}) {
+    const double c = d * 2 * std::sqrt(k * area_b / 3 * 0.5 * model.mass()[v]);
+    EXPECT_NEAR(f[3 * v + 2], spring + c * 1.0, 1e-12 * spring);
+  }
+  for (int v = 0; v < 8; ++v) {
+    total += f[3 * v + 2];
+    total_mag += std::abs(f[3 * v + 2]);
+  }
+  EXPECT_LT(std::abs(total), 1e-14 * total_mag);
+  for (int v : {4, 5, 6})
+    s.v[3 * v + 2] = 1e6;  // leaving fast: the damping would pull; the force is clamped at zero
+  const auto g = forces(damped, s);
+  for (double v : g)
+    EXPECT_EQ(v, 0.0);
+}
+
 // (2) No false contact: the undeformed tube, the tube bent into a half circle of 0.6 cm radius
 // (the lumen's inner side of the bend compressed 21%, outer stretched 16%), and the tube flattened
 // until its lumen's opposite sides are half max_depth apart (they face each other but do not
