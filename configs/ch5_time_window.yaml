@@ -5,15 +5,17 @@
 # intra-abdominal pressure, the lumen closing onto itself through contact. The contact pressure at
 # the probe in the middle is the thesis's Fig 5.6 "Computational 2" (2.3 s pulse, ~20 mmHg).
 #
-# The traction is the thesis's 1200 dyn per node converted with Eq 5.41's 0.025 cm^2 per surface
-# node: 48,000 Ba = 4.8 kPa. Calibrating it to the clinical 20-40 mmHg peak is still to do (README).
+# The traction, 6.4 kPa (1600 dyn per node with Eq 5.41's 0.025 cm^2), is calibrated once on the
+# quick time-window scene to the clinical 20-40 mmHg peak (configs/sweeps/ch5_contraction_load.yaml,
+# README): the thesis's 1200 dyn converted (4.8 kPa) gives 15.6 mmHg there.
 #
 # Wall: the thesis does not say which wall chapter 5 used. Its linear 5 kPa wall cannot carry a
 # contraction of clinical strength: its bulk modulus is 55.6 kPa, so 3 kPa on a closed section
 # compresses it by half, and elements invert (measured on the quick variant at 1.97 s). This is
 # the nonlinear wall of chapter 3 (configs/materials/ureter_fung.csv), which stiffens; contact's
-# `modulus` is the stiffest Young's modulus the run reaches (eps ~ 0.25), which sets the penalty
-# and, with the adaptive step, the cost. The damping of 5 P keeps the closing wall from chattering
+# `modulus` is the Young's modulus the closing wall reaches (100 kPa at eps ~ 0.3), which sets the
+# penalty (its deepest overlap: 2.4% of the wall; 30 kPa let it reach 8.6%), and contact damping
+# (0.2 of critical) damps the penalty spring struck by the closing wall. The damping of 5 P keeps the closing wall from chattering
 # (1 P inverts an element at 0.45 s on the quick variant).
 # The ends are held (the PUJ and UVJ are attached to the pelvis and the bladder): a free end of
 # this soft wall folds sideways under the contraction.
@@ -41,6 +43,6 @@ solid:
   effects:
     - fixed_nodes: {sets: [end_proximal, end_distal], components: xyz}
     - intra_abdominal_pressure: {law: constant, pressure: 4000 Ba}   # ~100 dyn per node (5.5.2)
-    - contraction: {name: A, model: time_window, pressure: 4.8 kPa, window: 2.3 s,
+    - contraction: {name: A, model: time_window, pressure: 6.4 kPa, window: 2.3 s,
                     speed: 3.5 cm/s, start: 0 cm}
-    - contact: {modulus: 30 kPa}
+    - contact: {modulus: 100 kPa, damping: 0.2}

@@ -1,8 +1,8 @@
 // The chapter-5 scenes (configs/ch5_*_quick.yaml) run end to end: ureter mesh, fixed ends,
 // intra-abdominal pressure, a travelling contraction, lumen contact and the ureter diagnostics.
-// The traction calibration and the chapter-5 figures (Fig 5.6) are still to come; what these
-// tests hold now are invariants over the first 0.25 s, when the contraction has loaded the first
-// rings (about 20-40 s on 2 cores each):
+// The whole pulse (the calibrated peak, the pulse length, Fig 5.6) is ch5_pulse_test.cpp's, `long`;
+// these hold invariants over the first 0.25 s, when the contraction has loaded the first rings
+// (about 20-40 s on 2 cores each):
 // - the energy balance closes to round-off (the work terms use the midpoint velocity: measured
 //   7e-15 over a whole 3.5 s run), bound 1e-9;
 // - with the ends held and the IAP on, no section centre drifts more than 0.05 cm (acceptance 2's
