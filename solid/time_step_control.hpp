@@ -6,8 +6,8 @@
 /// the table's largest G up to 1.2 x its equivalent strain + 0.02 (the margin stands in for the
 /// tangent modulus, which on the Fung wall is up to 7x the secant one), and the step is the
 /// smallest of them, every step; it grows by at most 1% a step and shrinks at once. The most
-/// strained elements are seldom the thinnest, so this is 1.5-3x the step of the stiffest G on the
-/// thinnest element.
+/// strained elements are seldom the thinnest: on the quick ch5 scene this takes 30% fewer steps
+/// than the stiffest G on the thinnest element.
 /// Central differences with a varying step stay second order when it varies slowly, and the
 /// energy balance stays exact (each step's work uses its own dt).
 #include <algorithm>

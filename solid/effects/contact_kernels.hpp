@@ -66,11 +66,9 @@ inline std::array<double, 3> reaction_weights(const std::array<double, 3>& w) {
   return c;
 }
 
-/// The penalty pair: a node penetrating a face by `depth` > 0 (cm) with tributary area `area`
-/// (cm^2) under penalty `k` (Ba/cm, per pass) gets F = k depth area (dyn) along +n (out of the
-/// face's solid); the face's nodes get -F n split by `weights`. Writes 4 force vectors: the node's
-/// and the three vertices'. Their sum is F n (1 - sum weights) = 0 to round-off.
-/// The pair of a given normal force F (dyn) along +n on the node, -F n split by `weights`.
+/// The pair of a normal force F (dyn): F n on the node, -F n on the face's nodes split by
+/// `weights`. Writes 4 force vectors: the node's and the three vertices'. Their sum is
+/// F n (1 - sum weights) = 0 to round-off.
 inline void pair_forces(double force, const Vec3& n, const std::array<double, 3>& weights,
                         std::array<Vec3, 4>& out) {
   const Vec3 f = force * n;
@@ -79,6 +77,9 @@ inline void pair_forces(double force, const Vec3& n, const std::array<double, 3>
     out[1 + j] = -weights[j] * f;
 }
 
+/// The penalty pair: a node penetrating a face by `depth` > 0 (cm) with tributary area `area`
+/// (cm^2) under penalty `k` (Ba/cm, per pass) gets F = k depth area (dyn) along +n (out of the
+/// face's solid).
 inline void pair_forces(double k, double depth, double area, const Vec3& n,
                         const std::array<double, 3>& weights, std::array<Vec3, 4>& out) {
   pair_forces(k * depth * area, n, weights, out);
