@@ -106,20 +106,27 @@ TEST(ContactKernel, ProjectionForceAndReaction) {
   EXPECT_NEAR(we[0] + we[1] + we[2], 1.0, 1e-15);
 }
 
+// Two tetrahedra, A's top face (z = 0, normal +z) and B's smaller bottom face (z = 0.1, normal
+// -z), both in face set "lumen" (normals out of each solid).
+TetMesh two_faces() {
+  TetMesh m;
+  m.x = {0,   0,   0,   1,   0,   0,   0,   1,   0,   0.2,  0.2,  -1,    // A: top face 0 1 2
+         0.2, 0.2, 0.1, 0.4, 0.2, 0.1, 0.2, 0.4, 0.1, 0.25, 0.25, 1.1};  // B: bottom face 4 6 5
+  m.tets = {{0, 2, 1, 3}, {4, 5, 6, 7}};
+  m.face_sets["lumen"] = {{0, 1, 2}, {4, 6, 5}};
+  return m;
+}
+
 // Two tetrahedra, A's top face (z = 0, normal +z) and B's smaller bottom face (normal -z) in one
 // face set; B's face is lowered into A by a known depth. Only B's three nodes pair (A's nodes
 // project outside B's face): each gets (k_n / 2) depth A_node along +z, A's face nodes the
 // reaction; the total force is zero to 1e-14 relative, and the outputs add up.
 TEST(ContactEffect, TwoFacesPenaltyAndOutputs) {
-  TetMesh m;
-  m.x = {0,   0,   0,   1,   0,   0,   0,   1,   0,   0.2,  0.2,  -1,  // A: top face 0 1 2 at z = 0
-         0.2, 0.2, 0.1, 0.4, 0.2, 0.1, 0.2, 0.4, 0.1, 0.25, 0.25, 1.1};  // B: bottom at z = 0.1
-  m.tets = {{0, 2, 1, 3}, {4, 5, 6, 7}};
+  const TetMesh m = two_faces();
   for (const auto& t : m.tets) {  // right-handed
     const Vec3 p0(&m.x[3 * t[0]]), p1(&m.x[3 * t[1]]), p2(&m.x[3 * t[2]]), p3(&m.x[3 * t[3]]);
     ASSERT_GT((p1 - p0).cross(p2 - p0).dot(p3 - p0), 0);
   }
-  m.face_sets["lumen"] = {{0, 1, 2}, {4, 6, 5}};  // normals +z (A) and -z (B): out of each solid
   const SolidModel model(m, linear_wall(0.0));
   Contact c = make_contact(model, "{max_depth: 0.05 cm}");
   EXPECT_EQ(c.nodes().size(), 6u);
@@ -175,11 +182,7 @@ TEST(ContactEffect, TwoFacesPenaltyAndOutputs) {
 // 2 sqrt((k_n / 2) A_i m_i / 2) more; separating, less, and never a pull (clamped at zero); the
 // pair still sums to zero; the penalty's step shrinks by sqrt(1 + d^2) - d.
 TEST(ContactEffect, DampingOpposesTheNormalVelocityAndNeverPulls) {
-  TetMesh m;
-  m.x = {0,   0,   0,   1,   0,   0,   0,   1,   0,   0.2,  0.2,  -1,
-         0.2, 0.2, 0.1, 0.4, 0.2, 0.1, 0.2, 0.4, 0.1, 0.25, 0.25, 1.1};
-  m.tets = {{0, 2, 1, 3}, {4, 5, 6, 7}};
-  m.face_sets["lumen"] = {{0, 1, 2}, {4, 6, 5}};
+  const TetMesh m = two_faces();
   const SolidModel model(m, linear_wall(0.0));
   const double d = 0.3;
   Contact plain = make_contact(model, "{max_depth: 0.05 cm}");
