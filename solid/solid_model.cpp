@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "common/error.hpp"
+#include "solid/materials/equivalent_strain_potential.hpp"
 
 namespace urosim::solid {
 
@@ -56,7 +57,7 @@ SolidModel::SolidModel(TetMesh mesh, WallMaterial material)
   element_force_.assign(12 * static_cast<std::size_t>(ne), 0.0);
 }
 
-template <bool kTable, bool kDamped>
+template <bool kTable, bool kDamped, bool kPotential>
 void SolidModel::element_loop(std::span<const double> x, std::span<const double> v,
                               ElementStats& stats) const {
   const int ne = num_tets();
@@ -71,13 +72,21 @@ void SolidModel::element_loop(std::span<const double> x, std::span<const double>
     const auto& t = mesh_.tets[e];
     double g_used = g_const, eps = 0;
     bool out_of_table = false;
-    const double J = tet_forces<kDamped, kTable>(
-        corners(x, t), corners(v, t), ref_[e], nu, mu,
-        [&](double eps_eq) {
-          if constexpr (kTable) g_used = (*table)(eps_eq, out_of_table);
-          return g_used;
-        },
-        &element_force_[12 * static_cast<std::size_t>(e)], eps);
+    double* fe = &element_force_[12 * static_cast<std::size_t>(e)];
+    double J;
+    if constexpr (kPotential) {
+      J = tet_forces_potential<kDamped>(
+          corners(x, t), corners(v, t), ref_[e], nu, mu,
+          [&](double s) { return (*table)(s, out_of_table); }, fe, eps, g_used);
+    } else {
+      J = tet_forces<kDamped, kTable>(
+          corners(x, t), corners(v, t), ref_[e], nu, mu,
+          [&](double eps_eq) {
+            if constexpr (kTable) g_used = (*table)(eps_eq, out_of_table);
+            return g_used;
+          },
+          fe, eps);
+    }
     clamped += out_of_table ? 1 : 0;
     if constexpr (kTable) {
       stats.eps_eq[e] = eps;
@@ -106,7 +115,11 @@ void SolidModel::internal_forces(std::span<const double> x, std::span<const doub
     stats.eps_eq.resize(ne);
     stats.shear_modulus.resize(ne);
   }
-  if (table && damped)
+  if (material_.potential && damped)
+    element_loop<true, true, true>(x, v, stats);
+  else if (material_.potential)
+    element_loop<true, false, true>(x, v, stats);
+  else if (table && damped)
     element_loop<true, true>(x, v, stats);
   else if (table)
     element_loop<true, false>(x, v, stats);
@@ -137,6 +150,20 @@ SolidModel::ElementFields SolidModel::element_fields(std::span<const double> x,
 #pragma omp parallel for schedule(static)
   for (int e = 0; e < ne; ++e) {
     double g = material_.shear_modulus;
+    if (material_.potential) {
+      const auto xe = corners(x, mesh_.tets[e]), ve = corners(v, mesh_.tets[e]);
+      const Mat3 F = edge_matrix(xe) * ref_[e].dm_inv;
+      const Mat3 L = edge_matrix(ve) * ref_[e].dm_inv * F.inverse();
+      bool clamped = false;
+      double eps = 0;
+      const Mat3 s = potential_cauchy(
+          F, 0.5 * (L + L.transpose()), nu, mu,
+          [&](double q) { return (*material_.table)(q, clamped); }, eps, g);
+      out.von_mises[e] = von_mises(s);
+      out.eps_eq[e] = eps;
+      out.shear_modulus[e] = g;
+      continue;
+    }
     const auto r = tet_response(corners(x, mesh_.tets[e]), corners(v, mesh_.tets[e]), ref_[e], nu,
                                 mu, [&](double eps) {
                                   bool clamped = false;

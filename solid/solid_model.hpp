@@ -62,7 +62,7 @@ class SolidModel {
   std::span<const double> altitudes() const { return altitude_; }
 
  private:
-  template <bool kTable, bool kDamped>
+  template <bool kTable, bool kDamped, bool kPotential = false>
   void element_loop(std::span<const double> x, std::span<const double> v,
                     ElementStats& stats) const;
 

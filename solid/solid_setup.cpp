@@ -118,7 +118,8 @@ void read_mesh(const Scene& scene, const Node& m, SolidSetup& s) {
 }
 
 void read_material(const Scene& scene, const Node& m, SolidSetup& s) {
-  s.material_model = m.choice("model", {"linear", "equivalent_strain_table"});
+  s.material_model =
+      m.choice("model", {"linear", "equivalent_strain_table", "equivalent_strain_potential"});
   WallMaterial& w = s.material;
   w.poisson = m.quantity("poisson", Dim::none);
   UROSIM_CHECK(w.poisson > -1 && w.poisson < 0.5, m.path_of("poisson"), ": ", w.poisson,
@@ -135,6 +136,7 @@ void read_material(const Scene& scene, const Node& m, SolidSetup& s) {
   } else {
     const auto table = beside(scene, m.text("table"));
     w.table = ShearModulusTable::from_csv(table);
+    w.potential = s.material_model == "equivalent_strain_potential";
   }
   m.done();
 }

@@ -23,7 +23,7 @@ struct SolidSetup {
   std::optional<double> ib_points_h;
   MeshQuality quality;
   WallMaterial material;
-  std::string material_model;  ///< linear | equivalent_strain_table
+  std::string material_model;  ///< linear | equivalent_strain_table | equivalent_strain_potential
   int threads = 1;
 
   bool quasi_static = false;

@@ -37,6 +37,9 @@ struct WallMaterial {
   double density = 1.0;      ///< g/cm^3
   double damping = 0.0;      ///< mu_bar of Eq 2.45 (P = g/(cm s))
   std::optional<ShearModulusTable> table;
+  /// The table as a strain-energy potential (equivalent_strain_potential.hpp) instead of Eq 2.45
+  /// with a looked-up G (which is not hyperelastic).
+  bool potential = false;
 
   /// Largest shear modulus the law can use (the table's maximum): the stable time step uses it.
   double max_shear_modulus() const { return table ? table->max_modulus() : shear_modulus; }
