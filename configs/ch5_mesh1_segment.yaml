@@ -21,10 +21,10 @@ solid:
     cross_section: {shape: star, points: 5, lumen_area: 2 mm2, depth: 0.4, outer_radius: 0.25 cm,
                     sampling: lumen_arc_length}
   material: {model: equivalent_strain_table, table: materials/ureter_fung.csv, poisson: 0.35,
-             density: 1 g/cm3, damping: 5 P}
+             density: 1 g/cm3, damping: 5 P, bulk_strain: volumetric}
   effects:
     - fixed_nodes: {sets: [end_proximal, end_distal], components: xyz}
     - intra_abdominal_pressure: {law: constant, pressure: 4000 Ba}
-    - contraction: {name: A, model: time_window, pressure: 6.4 kPa, window: 2.3 s,
+    - contraction: {name: A, model: time_window, pressure: 9.6 kPa, window: 2.3 s,
                     speed: 3.5 cm/s, start: 10.3 cm, ramp: 0.02 s}
     - contact: {modulus: 100 kPa, damping: 0.2}

@@ -14,9 +14,10 @@
 # intra-abdominal pressure, the lumen closing onto itself through contact. The contact pressure at
 # the probe in the middle is the thesis's Fig 5.6 "Computational 2" (2.3 s pulse, ~20 mmHg).
 #
-# The traction, 6.4 kPa (1600 dyn per node with Eq 5.41's 0.025 cm^2), is calibrated once on the
+# The traction, 9.6 kPa (2400 dyn per node with Eq 5.41's 0.025 cm^2), is calibrated once on the
 # quick time-window scene to the clinical 20-40 mmHg peak (configs/sweeps/ch5_contraction_load.yaml,
-# README): the thesis's 1200 dyn converted (4.8 kPa) gives 15.6 mmHg there.
+# README): 6.4 kPa gives 15 mmHg there and 12.8 kPa 48 mmHg; the thesis's 1200 dyn converted
+# (4.8 kPa) less.
 #
 # Wall: the thesis does not say which wall chapter 5 used. Its linear 5 kPa wall cannot carry a
 # contraction of clinical strength: its bulk modulus is 55.6 kPa, so 3 kPa on a closed section
@@ -26,6 +27,9 @@
 # penalty (its deepest overlap: 2.4% of the wall; 30 kPa let it reach 8.6%), and contact damping
 # (0.2 of critical) damps the penalty spring struck by the closing wall. The damping of 5 P keeps the closing wall from chattering
 # (1 P inverts an element at 0.45 s on the quick variant).
+# Its bulk modulus follows the volume change (`bulk_strain: volumetric`): Eq 2.45 as printed takes
+# it from the shear strain, and such a wall stores no energy: once closed, the lumen pumped its
+# kinetic energy from 1 to 4000 erg and shook (README; tests/unit/solid/test_wall_energy.cpp).
 # The ends are held (the PUJ and UVJ are attached to the pelvis and the bladder): a free end of
 # this soft wall folds sideways under the contraction.
 scene: ch5_no_iap_quick
@@ -48,9 +52,9 @@ solid:
     cross_section: {shape: star, points: 5, lumen_area: 2 mm2, depth: 0.4, outer_radius: 0.25 cm,
                     sampling: lumen_arc_length}   # even lumen spacing: IB points and contact
   material: {model: equivalent_strain_table, table: materials/ureter_fung.csv, poisson: 0.35,
-             density: 1 g/cm3, damping: 5 P}
+             density: 1 g/cm3, damping: 5 P, bulk_strain: volumetric}
   effects:
     - fixed_nodes: {sets: [end_proximal, end_distal], components: xyz}
-    - contraction: {name: A, model: time_window, pressure: 6.4 kPa, window: 2.3 s,
+    - contraction: {name: A, model: time_window, pressure: 9.6 kPa, window: 2.3 s,
                     speed: 3.5 cm/s, start: 8.3 cm}
     - contact: {modulus: 100 kPa, damping: 0.2}

@@ -57,7 +57,7 @@ SolidModel::SolidModel(TetMesh mesh, WallMaterial material)
   element_force_.assign(12 * static_cast<std::size_t>(ne), 0.0);
 }
 
-template <bool kTable, bool kDamped, bool kPotential>
+template <bool kTable, bool kDamped, SolidModel::Law kLaw>
 void SolidModel::element_loop(std::span<const double> x, std::span<const double> v,
                               ElementStats& stats) const {
   const int ne = num_tets();
@@ -74,12 +74,12 @@ void SolidModel::element_loop(std::span<const double> x, std::span<const double>
     bool out_of_table = false;
     double* fe = &element_force_[12 * static_cast<std::size_t>(e)];
     double J;
-    if constexpr (kPotential) {
+    if constexpr (kLaw == Law::kPotential) {
       J = tet_forces_potential<kDamped>(
           corners(x, t), corners(v, t), ref_[e], nu, mu,
           [&](double s) { return (*table)(s, out_of_table); }, fe, eps, g_used);
     } else {
-      J = tet_forces<kDamped, kTable>(
+      J = tet_forces<kDamped, kTable, kLaw == Law::kEq245VolumetricBulk>(
           corners(x, t), corners(v, t), ref_[e], nu, mu,
           [&](double eps_eq) {
             if constexpr (kTable) g_used = (*table)(eps_eq, out_of_table);
@@ -116,9 +116,13 @@ void SolidModel::internal_forces(std::span<const double> x, std::span<const doub
     stats.shear_modulus.resize(ne);
   }
   if (material_.potential && damped)
-    element_loop<true, true, true>(x, v, stats);
+    element_loop<true, true, Law::kPotential>(x, v, stats);
   else if (material_.potential)
-    element_loop<true, false, true>(x, v, stats);
+    element_loop<true, false, Law::kPotential>(x, v, stats);
+  else if (table && material_.volumetric_bulk && damped)
+    element_loop<true, true, Law::kEq245VolumetricBulk>(x, v, stats);
+  else if (table && material_.volumetric_bulk)
+    element_loop<true, false, Law::kEq245VolumetricBulk>(x, v, stats);
   else if (table && damped)
     element_loop<true, true>(x, v, stats);
   else if (table)
@@ -164,12 +168,14 @@ SolidModel::ElementFields SolidModel::element_fields(std::span<const double> x,
       out.shear_modulus[e] = g;
       continue;
     }
-    const auto r = tet_response(corners(x, mesh_.tets[e]), corners(v, mesh_.tets[e]), ref_[e], nu,
-                                mu, [&](double eps) {
-                                  bool clamped = false;
-                                  if (material_.table) g = (*material_.table)(eps, clamped);
-                                  return g;
-                                });
+    const auto r = tet_response(
+        corners(x, mesh_.tets[e]), corners(v, mesh_.tets[e]), ref_[e], nu, mu,
+        [&](double eps) {
+          bool clamped = false;
+          if (material_.table) g = (*material_.table)(eps, clamped);
+          return g;
+        },
+        material_.volumetric_bulk);
     out.von_mises[e] = von_mises(r.cauchy);
     out.eps_eq[e] = r.eps_eq;
     out.shear_modulus[e] = g;

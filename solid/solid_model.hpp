@@ -62,7 +62,9 @@ class SolidModel {
   std::span<const double> altitudes() const { return altitude_; }
 
  private:
-  template <bool kTable, bool kDamped, bool kPotential = false>
+  /// The stress law of a table wall (a linear wall is always kEq245).
+  enum class Law { kEq245, kEq245VolumetricBulk, kPotential };
+  template <bool kTable, bool kDamped, Law kLaw = Law::kEq245>
   void element_loop(std::span<const double> x, std::span<const double> v,
                     ElementStats& stats) const;
 

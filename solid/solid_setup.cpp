@@ -137,6 +137,9 @@ void read_material(const Scene& scene, const Node& m, SolidSetup& s) {
     const auto table = beside(scene, m.text("table"));
     w.table = ShearModulusTable::from_csv(table);
     w.potential = s.material_model == "equivalent_strain_potential";
+    if (s.material_model == "equivalent_strain_table")
+      w.volumetric_bulk =
+          m.choice("bulk_strain", {"equivalent", "volumetric"}, "equivalent") == "volumetric";
   }
   m.done();
 }

@@ -39,20 +39,32 @@ inline double equivalent_strain(const Mat3& F, double nu) {
   return std::sqrt(0.5 * (d12 * d12 + d23 * d23 + d13 * d13 + 6.0 * shear)) / (1.0 + nu);
 }
 
+/// The strain a table wall's bulk modulus is looked up at under `bulk_strain: volumetric`: the
+/// strain of each axis in a pure volume change (Eq 3.24 gives 0 there). See WallMaterial.
+inline double volumetric_strain(double J) {
+  return std::abs(std::log(J)) / 3.0;
+}
+
 /// Cauchy stress of the modified Hooke law, Eq 2.45, with the volumetric coefficient E/(1 - 2 nu)
-/// (errata.md: the printed 1 + 2 nu breaks small-strain consistency). E = 2 G (1 + nu).
+/// (errata.md: the printed 1 + 2 nu breaks small-strain consistency). E = 2 G (1 + nu); the bulk
+/// term takes E of `g_bulk` (G itself as printed, or G at volumetric_strain(J)).
 /// @param D  rate of deformation sym(Fdot F^-1) (1/s); mu_bar the damping viscosity (P)
-inline Mat3 cauchy_stress(const Mat3& F, const Mat3& D, double G, double nu, double mu_bar) {
+inline Mat3 cauchy_stress(const Mat3& F, const Mat3& D, double G, double g_bulk, double nu,
+                          double mu_bar) {
   const double J = F.determinant();
   const double j23 = std::cbrt(std::abs(J) * std::abs(J));  // |det F|^(2/3)
   const double inv_j23 = 1.0 / j23;
   const Mat3 Ed = 0.5 * (F * F.transpose() * inv_j23 - Mat3::Identity());
   const double es = 0.5 * (j23 - 1.0);
-  const double two_g = 2.0 * G;                                  // E / (1 + nu)
-  const double three_k = two_g * (1.0 + nu) / (1.0 - 2.0 * nu);  // E / (1 - 2 nu)
+  const double two_g = 2.0 * G;                                         // E / (1 + nu)
+  const double three_k = 2.0 * g_bulk * (1.0 + nu) / (1.0 - 2.0 * nu);  // E / (1 - 2 nu)
   Mat3 T = two_g * Ed + 2.0 * mu_bar * D;
   T.diagonal().array() += three_k * es;
   return inv_j23 * T;
+}
+
+inline Mat3 cauchy_stress(const Mat3& F, const Mat3& D, double G, double nu, double mu_bar) {
+  return cauchy_stress(F, D, G, G, nu, mu_bar);
 }
 
 /// Everything the element loop needs from one tetrahedron in one step.
@@ -64,11 +76,13 @@ struct TetResponse {
 };
 
 /// The internal nodal forces of one element (Eq 2.46: one third of each face traction per node,
-/// which for a linear tetrahedron equals -v T grad N_a). `modulus(eps_eq)` returns G.
+/// which for a linear tetrahedron equals -v T grad N_a). `modulus(eps_eq)` returns G; with
+/// `volumetric_bulk` the bulk term's G is modulus(volumetric_strain(J)), looked up first.
 template <typename ModulusFn>
 inline TetResponse tet_response(const std::array<const double*, 4>& x,
                                 const std::array<const double*, 4>& v, const TetReference& ref,
-                                double nu, double mu_bar, ModulusFn&& modulus) {
+                                double nu, double mu_bar, ModulusFn&& modulus,
+                                bool volumetric_bulk = false) {
   TetResponse r;
   const Mat3 F = edge_matrix(x) * ref.dm_inv;
   const Mat3 Finv = F.inverse();
@@ -79,7 +93,9 @@ inline TetResponse tet_response(const std::array<const double*, 4>& x,
     const Mat3 L = edge_matrix(v) * ref.dm_inv * Finv;
     D = 0.5 * (L + L.transpose());
   }
-  r.cauchy = cauchy_stress(F, D, modulus(r.eps_eq), nu, mu_bar);
+  const double g_bulk = volumetric_bulk ? modulus(volumetric_strain(r.J)) : 0.0;
+  const double G = modulus(r.eps_eq);
+  r.cauchy = cauchy_stress(F, D, G, volumetric_bulk ? g_bulk : G, nu, mu_bar);
   // First Piola P = J T F^-T; nodal forces [f1 f2 f3] = -V0 P Dm^-T, f0 = -(f1 + f2 + f3).
   const Mat3 f = -ref.volume * r.J * r.cauchy * Finv.transpose() * ref.dm_inv.transpose();
   r.force[1] = f.col(0);
@@ -94,8 +110,9 @@ inline TetResponse tet_response(const std::array<const double*, 4>& x,
 ///   P = T cof F = a [G a J F + (3K e_s - G) cof F + 2 mu D cof F],  a = |J|^(-2/3),
 ///   e_s = (|J|^(2/3) - 1) / 2,  D = sym(Fdot cof F^T / J)        (Eq 2.45 times cof F)
 /// `kStrain` computes Eq 3.24 (needed by a modulus table); otherwise eps_eq is left at 0.
+/// `kVolumetricBulk`: K from modulus(volumetric_strain(J)), looked up before G.
 /// @post f[3 a + c] is component c of the force on node a; returns det F.
-template <bool kDamped, bool kStrain, typename ModulusFn>
+template <bool kDamped, bool kStrain, bool kVolumetricBulk = false, typename ModulusFn>
 inline double tet_forces(const std::array<const double*, 4>& x,
                          const std::array<const double*, 4>& v, const TetReference& ref, double nu,
                          double mu_bar, ModulusFn&& modulus, double* f, double& eps_eq) {
@@ -107,9 +124,12 @@ inline double tet_forces(const std::array<const double*, 4>& x,
   const double J = F.col(0).dot(cof.col(0));
   eps_eq = 0;
   if constexpr (kStrain) eps_eq = equivalent_strain(F, nu);
+  double g_bulk = 0;
+  if constexpr (kVolumetricBulk) g_bulk = modulus(volumetric_strain(J));
   const double G = modulus(eps_eq);
+  if constexpr (!kVolumetricBulk) g_bulk = G;
   const double a = 1.0 / std::cbrt(J * J);
-  const double three_k = 2.0 * G * (1.0 + nu) / (1.0 - 2.0 * nu);
+  const double three_k = 2.0 * g_bulk * (1.0 + nu) / (1.0 - 2.0 * nu);
   const double es = 0.5 * (1.0 / a - 1.0);
   Mat3 P = (G * a * J) * F + (three_k * es - G) * cof;
   if constexpr (kDamped) {

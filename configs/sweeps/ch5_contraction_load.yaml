@@ -9,7 +9,8 @@ base: ../ch5_time_window_quick.yaml
 cases:
   - {solid.effects.2.contraction.pressure: 4.8 kPa}
   - {solid.effects.2.contraction.pressure: 6.4 kPa}
-  - {solid.effects.2.contraction.pressure: 8 kPa}
+  - {solid.effects.2.contraction.pressure: 9.6 kPa}
+  - {solid.effects.2.contraction.pressure: 12.8 kPa}
 results: [mid_peak_contact_pressure_mmHg, mid_pulse_duration_s, mid_pulse_half_width_s,
           min_lumen_area_fraction, max_closed_rings, min_gap_over_wall_thickness,
           max_diameter_reduction_percent, max_centre_drift_cm, energy_imbalance_relative]

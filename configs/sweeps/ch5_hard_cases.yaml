@@ -2,7 +2,7 @@
 # (never raised for a case). Loads are the thesis's per-node forces converted with Eq 5.41's
 # 0.025 cm^2 per surface node (p = f / 0.025 cm^2): 200 and 450 dyn (the drug case of 6.3, whose
 # 450 dyn "prevents a complete closure", L.1862), the nominal 1200 dyn (5.5.2) and 5000 dyn (four
-# times nominal); then the faster wave (6 cm/s) at the scene's calibrated traction (6.4 kPa).
+# times nominal); then the faster wave (6 cm/s) at the scene's calibrated traction (9.6 kPa).
 # Two cases at once on one thread each (2 cores: better than one case on two threads).
 # min_lumen_area_fraction must fall monotonically with the load (tests/integration/ch5_hard_cases_test).
 # The fine-mesh case (a 2 cm segment at mesh1 for 0.1 s) is configs/ch5_mesh1_segment.yaml.

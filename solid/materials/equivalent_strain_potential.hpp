@@ -2,15 +2,15 @@
 /// The equivalent-strain wall (thesis 3.3.2) written as a strain-energy potential, so that the
 /// tabulated wall is hyperelastic: no closed strain cycle creates work.
 ///
-/// Why: Eq 2.45 with G looked up from Eq 3.24 is not the gradient of any energy. Its volumetric
-/// term takes the bulk modulus K = 2 G (1 + nu) / (3 (1 - 2 nu)) of the current *shear* strain,
-/// without the term that coupling implies in the shear stress; a closed cycle of 20% strain
-/// returns up to a quarter of its peak elastic work as a surplus, and with K held fixed the
-/// surplus falls below 0.3% (tests/unit/solid/test_equivalent_strain_potential.cpp measures
-/// both). A closed lumen, pressed from every side and vibrating in many directions at once, walks
-/// such cycles and pumps energy into itself. Adding the missing term instead (W = Phi + K(eps)
-/// u(J)) makes a compressed element stiffen in shear by K'(eps) u(J), 100 times G on this wall,
-/// and the lumen no longer closes at any clinical load: measured on the quick ch5 scene.
+/// Why it exists: Eq 2.45 with G looked up from Eq 3.24 stores no energy (WallMaterial::
+/// volumetric_bulk; tests/unit/solid/test_wall_energy.cpp). `bulk_strain: volumetric` removes
+/// the large part of that surplus and keeps Eq 2.45; this law removes all of it. Its price, on the
+/// quick ch5 scene at 6.4 kPa: the isochoric strain below reads a compressed wall's strain about
+/// 1.4x the Green-Lagrange one Eq 3.24 uses (E_ii >= -1/2), the exponential table makes that ~10x
+/// the modulus, and the lumen stops at 0.39 of its open area with no contact (Eq 2.45 with
+/// volumetric bulk: contact at 0.8 s). Adding the cross term of a K(eps) instead (W = Phi +
+/// K(eps) u(J)) stiffens a compressed element in shear by K'(eps) u(J), up to 100 G: the lumen
+/// stops at 0.32.
 ///
 /// So shear and volume each follow the table through their own strain:
 ///   W = Phi(I1b) + U(J),  dPhi/dI1b = G(eps) / 2,  U'(J) = K(eps_v) u'(J),

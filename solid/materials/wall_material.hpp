@@ -37,6 +37,13 @@ struct WallMaterial {
   double density = 1.0;      ///< g/cm^3
   double damping = 0.0;      ///< mu_bar of Eq 2.45 (P = g/(cm s))
   std::optional<ShearModulusTable> table;
+  /// The strain a table wall's bulk modulus K = 2 G (1 + nu) / (3 (1 - 2 nu)) follows. Eq 2.45 as
+  /// printed (false) takes G of the equivalent (shear) strain, Eq 3.24: then no strain energy
+  /// exists, and a closed strain cycle of 20% returns up to a quarter of its peak work as a surplus
+  /// that a vibrating closed lumen feeds on (tests/unit/solid/test_wall_energy.cpp). With K
+  /// following the volume change (true, `bulk_strain: volumetric`), the volumetric term is a
+  /// function of J alone and the surplus falls below 0.5% at 20% strain.
+  bool volumetric_bulk = false;
   /// The table as a strain-energy potential (equivalent_strain_potential.hpp) instead of Eq 2.45
   /// with a looked-up G (which is not hyperelastic).
   bool potential = false;

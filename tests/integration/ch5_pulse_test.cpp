@@ -73,11 +73,10 @@ TEST(LongCh5Pulse, TimeWindowGivesAClinicalPulse) {
   EXPECT_LT(c.result("pulse_duration_s"), r.result("pulse_duration_s"));
 }
 
-// Acceptance 1 (open): the lumen closes at the probe, and the peak does not depend on the penalty.
-TEST(LongCh5Pulse, DISABLED_LumenStaysClosedAndPeakIsPenaltyIndependent) {
-  const SolidRun r = run_solid(kTimeWindow, {}, "long_ch5_time_window_quick_closure");
+// Acceptance 1: the peak does not depend on the penalty (doubled).
+TEST(LongCh5Pulse, PeakIsPenaltyIndependent) {
+  const SolidRun r = run_solid(kTimeWindow, {}, "long_ch5_time_window_quick_penalty1");
   expect_sound(r);
-  EXPECT_LT(probe_min_lumen_fraction(r, "mid"), 0.06);
   const double modulus = r.quantity("solid.effects.3.contact.modulus", Dim::pressure);
   const SolidRun d = run_solid(
       kTimeWindow, {"solid.effects.3.contact.modulus=" + std::to_string(2 * modulus) + " Ba"},
@@ -86,6 +85,13 @@ TEST(LongCh5Pulse, DISABLED_LumenStaysClosedAndPeakIsPenaltyIndependent) {
   const double p1 = r.result("peak_contact_pressure_mmHg");
   const double p2 = d.result("peak_contact_pressure_mmHg");
   EXPECT_LT(std::abs(p2 - p1) / p1, 0.10) << p1 << " vs " << p2 << " mmHg";
+}
+
+// Acceptance 1 (open): the lumen closes at the probe.
+TEST(LongCh5Pulse, DISABLED_LumenClosesAtTheProbe) {
+  const SolidRun r = run_solid(kTimeWindow, {}, "long_ch5_time_window_quick_closure");
+  expect_sound(r);
+  EXPECT_LT(probe_min_lumen_fraction(r, "mid"), 0.06);
 }
 
 // Acceptance 4: the thesis's per-node forces converted with 0.025 cm^2 (200, 450, 1200, 5000 dyn).

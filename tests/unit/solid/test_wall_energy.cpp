@@ -1,6 +1,7 @@
-// The equivalent-strain wall as a potential (solid/materials/equivalent_strain_potential.hpp):
-// zero work on closed strain cycles (Eq 2.45 with a looked-up G is measured beside it, the
-// reason the potential exists), Hooke's law at small strain, and objectivity.
+// Whether a table wall stores energy: the work of closed strain cycles for Eq 2.45 as printed (K
+// follows the shear strain), for Eq 2.45 with K following the volume change (bulk_strain:
+// volumetric, the ch5 scenes' wall) and for the potential (equivalent_strain_potential.hpp);
+// the potential's small-strain limit and objectivity.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -41,6 +42,15 @@ Mat3 eq_2_45(const ShearModulusTable& t, const Mat3& F) {
   return F.determinant() * cauchy_stress(F, Mat3::Zero(), G, kNu, 0.0) * F.inverse().transpose();
 }
 
+// Eq 2.45 with K at the volume change's strain (tet_forces<..., kVolumetricBulk>).
+Mat3 eq_2_45_volumetric_bulk(const ShearModulusTable& t, const Mat3& F) {
+  bool clamped = false;
+  const double J = F.determinant();
+  const double G = t(equivalent_strain(F, kNu), clamped);
+  const double g_bulk = t(volumetric_strain(J), clamped);
+  return J * cauchy_stress(F, Mat3::Zero(), G, g_bulk, kNu, 0.0) * F.inverse().transpose();
+}
+
 // The same with the bulk modulus held at G(0)'s: only the shear modulus follows the table.
 Mat3 eq_2_45_fixed_bulk(const ShearModulusTable& t, const Mat3& F) {
   bool clamped = false;
@@ -72,13 +82,16 @@ double cycle_work_ratio(Law&& piola, const Mat3& A, const Mat3& B, double a) {
 // A hyperelastic law does no net work on any closed path. 1e-4 bounds the midpoint rule's error:
 // the bulk term jumps where the strain crosses a table row, so the error falls as 1/n (measured
 // up to 1.6e-5 on 4000 steps, 3-4x less on 16000). Eq 2.45 with the table on the same paths: up to
-// 0.27 at 20% strain (measured), the surplus a vibrating closed lumen feeds on; with its bulk
+// 0.25 at 20% strain (measured), the surplus a vibrating closed lumen feeds on; with its bulk
 // modulus held fixed, under 0.003 (measured): the coupling of K to the shear strain is the cause.
-TEST(EquivalentStrainPotential, ClosedStrainCyclesDoNoWork) {
+// With K at the volume change's strain the rest is Eq 2.45's deviatoric term, whose G follows a
+// Green-Lagrange measure while its stress is built on J^(-2/3) F F^T: measured up to 0.002 at
+// 20% strain and 0.021 at 30% (bounds 0.01 and 0.05).
+TEST(WallEnergy, ClosedStrainCycles) {
   const auto table = fung_table();
   std::mt19937 rng(7);
   std::normal_distribution<double> normal;
-  double worst_eq_2_45 = 0, worst_fixed_bulk = 0;
+  double worst_eq_2_45 = 0, worst_fixed_bulk = 0, worst_volumetric_20 = 0, worst_volumetric_30 = 0;
   for (double a : {0.05, 0.1, 0.2, 0.3}) {
     for (int trial = 0; trial < 5; ++trial) {
       Mat3 A, B;
@@ -94,6 +107,10 @@ TEST(EquivalentStrainPotential, ClosedStrainCyclesDoNoWork) {
       worst_eq_2_45 = std::max(
           worst_eq_2_45,
           std::abs(cycle_work_ratio([&](const Mat3& F) { return eq_2_45(table, F); }, A, B, a)));
+      const double vol = std::abs(cycle_work_ratio(
+          [&](const Mat3& F) { return eq_2_45_volumetric_bulk(table, F); }, A, B, a));
+      (a <= 0.2 ? worst_volumetric_20 : worst_volumetric_30) =
+          std::max(a <= 0.2 ? worst_volumetric_20 : worst_volumetric_30, vol);
       if (a <= 0.2)
         worst_fixed_bulk =
             std::max(worst_fixed_bulk,
@@ -103,12 +120,14 @@ TEST(EquivalentStrainPotential, ClosedStrainCyclesDoNoWork) {
   }
   EXPECT_GT(worst_eq_2_45, 0.05);
   EXPECT_LT(worst_fixed_bulk, 0.005);
+  EXPECT_LT(worst_volumetric_20, 0.01);
+  EXPECT_LT(worst_volumetric_30, 0.05);
 }
 
 // At small strain the potential is Hooke's law with G(0) and K = 2 G (1 + nu) / (3 (1 - 2 nu)),
 // as Eq 2.45 is: both differ from it by O(strain) relative, 1e-4 at strain 1e-6 with margin for
 // the stiffness ratios (measured 1.6e-6 for the potential, 1.6e-5 for Eq 2.45).
-TEST(EquivalentStrainPotential, SmallStrainIsHookesLaw) {
+TEST(WallEnergy, PotentialSmallStrainIsHookesLaw) {
   const auto table = fung_table();
   Mat3 e;
   e << 1.0, 0.3, -0.2, 0.3, -0.5, 0.7, -0.2, 0.7, 0.4;
@@ -123,7 +142,7 @@ TEST(EquivalentStrainPotential, SmallStrainIsHookesLaw) {
 }
 
 // Objectivity: a rigid rotation after the deformation rotates P and leaves the strain alone.
-TEST(EquivalentStrainPotential, RotationRotatesTheStress) {
+TEST(WallEnergy, PotentialRotationRotatesTheStress) {
   const auto table = fung_table();
   Mat3 F;
   F << 1.2, 0.1, -0.05, 0.02, 0.85, 0.1, -0.1, 0.04, 0.95;
