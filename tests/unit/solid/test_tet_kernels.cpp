@@ -368,7 +368,8 @@ TEST(TetKernelVonMises, UniaxialShearHydrostatic) {
 }  // namespace
 
 // The element loop's fast path (cofactor form of the first Piola stress) must give the forces of
-// the reference path tet_response, damped and undamped, to rounding (1e-12 of the force scale).
+// the reference path tet_response, damped and undamped, with K from the shear strain (as printed)
+// and from the volume change, to rounding (1e-12 of the force scale).
 TEST(TetKernelFastPath, CofactorFormEqualsReferencePath) {
   using namespace urosim::solid;
   const double X[4][3] = {{0, 0, 0}, {0.1, 0.01, 0}, {0.02, 0.12, 0.01}, {0.01, 0.02, 0.09}};
@@ -388,11 +389,16 @@ TEST(TetKernelFastPath, CofactorFormEqualsReferencePath) {
       vp{v[0], v[1], v[2], v[3]};
   const TetReference ref = make_reference(Xp);
   const auto modulus = [](double eps) { return 18000.0 * (1.0 + 3.0 * eps); };
-  for (double mu : {0.0, 2.5}) {
-    const TetResponse slow = tet_response(xp, vp, ref, 0.35, mu, modulus);
+  for (int k = 0; k < 4; ++k) {
+    const double mu = k % 2 ? 2.5 : 0.0;
+    const bool volumetric = k >= 2;
+    const TetResponse slow = tet_response(xp, vp, ref, 0.35, mu, modulus, volumetric);
     double f[12], eps = 0;
-    const double J = mu != 0 ? tet_forces<true, true>(xp, vp, ref, 0.35, mu, modulus, f, eps)
-                             : tet_forces<false, true>(xp, vp, ref, 0.35, mu, modulus, f, eps);
+    const double J = k == 0   ? tet_forces<false, true>(xp, vp, ref, 0.35, mu, modulus, f, eps)
+                     : k == 1 ? tet_forces<true, true>(xp, vp, ref, 0.35, mu, modulus, f, eps)
+                     : k == 2
+                         ? tet_forces<false, true, true>(xp, vp, ref, 0.35, mu, modulus, f, eps)
+                         : tet_forces<true, true, true>(xp, vp, ref, 0.35, mu, modulus, f, eps);
     double scale = 0;
     for (int a = 0; a < 4; ++a)
       scale = std::max(scale, slow.force[a].norm());
@@ -402,4 +408,8 @@ TEST(TetKernelFastPath, CofactorFormEqualsReferencePath) {
     EXPECT_NEAR(J, slow.J, 1e-14);
     EXPECT_NEAR(eps, slow.eps_eq, 1e-14);
   }
+  // The two bulk strains (of the shape change, of the volume change) differ on this F.
+  const TetResponse printed = tet_response(xp, vp, ref, 0.35, 0.0, modulus, false);
+  const TetResponse volumetric = tet_response(xp, vp, ref, 0.35, 0.0, modulus, true);
+  EXPECT_GT((printed.cauchy - volumetric.cauchy).norm(), 1e-3 * printed.cauchy.norm());
 }
