@@ -8,9 +8,9 @@
 /// quick ch5 scene at 6.4 kPa: the isochoric strain below reads a compressed wall's strain about
 /// 1.4x the Green-Lagrange one Eq 3.24 uses (E_ii >= -1/2), the exponential table makes that ~10x
 /// the modulus, and the lumen stops at 0.39 of its open area with no contact (Eq 2.45 with
-/// volumetric bulk: contact at 0.8 s). Adding the cross term of a K(eps) instead (W = Phi +
-/// K(eps) u(J)) stiffens a compressed element in shear by K'(eps) u(J), up to 100 G: the lumen
-/// stops at 0.32.
+/// volumetric bulk: contact at 0.8 s). Keeping K(eps) and adding its cross term instead (W = Phi
+/// + K(eps) u(J)) stiffens a compressed element in shear by K'(eps) u(J), up to 100 G (measured on
+/// a Green-Lagrange form, S = 2 G E_dev + ...: the lumen stops at 0.32).
 ///
 /// So shear and volume each follow the table through their own strain:
 ///   W = Phi(I1b) + U(J),  dPhi/dI1b = G(eps) / 2,  U'(J) = K(eps_v) u'(J),
