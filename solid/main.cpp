@@ -115,12 +115,26 @@ int run(const Args& args, Summary& summary, fs::path& out) {
     echo << scene.dump() << "\n";
   }
 
-  // 3. The discrete wall and the effects the scene names (and no others).
-  const SolidModel model(std::move(setup.mesh), std::move(setup.material));
+  // 3. The discrete wall (its masses scaled first, if asked: contact sizes its penalty on them)
+  // and the effects the scene names (and no others).
+  const double c_mass = setup.quasi_static ? 0.0 : setup.mass_damping;
+  SolidModel scaled_model(std::move(setup.mesh), std::move(setup.material));
+  if (setup.mass_scaling_dt) {
+    const double g = TimeStepControl(scaled_model, std::numeric_limits<double>::infinity(), 1.0,
+                                     c_mass, !setup.dt)
+                         .initial_modulus();
+    const auto ms = scaled_model.scale_masses(*setup.mass_scaling_dt, c_mass, g);
+    summary.set("mass_scaling", "dt", *setup.mass_scaling_dt);
+    summary.set("mass_scaling", "elements_scaled", static_cast<long>(ms.elements));
+    summary.set("mass_scaling", "added_mass_fraction", ms.added_mass_fraction);
+    summary.set("mass_scaling", "max_density_factor", ms.max_density_factor);
+    log_info("solid: mass scaling to ", *setup.mass_scaling_dt, " s: ", ms.elements, " elements, +",
+             100 * ms.added_mass_fraction, "% mass");
+  }
+  const SolidModel& model = scaled_model;
   auto effects = make_effects(root.child("solid"), model);
 
   // 4. The stable time step (errata: P-wave speed, smallest altitude, damping included).
-  const double c_mass = setup.quasi_static ? 0.0 : setup.mass_damping;
   double effects_limit = std::numeric_limits<double>::infinity();
   for (const auto& e : effects)
     effects_limit = std::min(effects_limit, e->stable_time_step());

@@ -183,11 +183,50 @@ SolidModel::ElementFields SolidModel::element_fields(std::span<const double> x,
   return out;
 }
 
-double SolidModel::stable_time_step_of(double h, double mass_damping, double G) const {
+double SolidModel::stable_time_step(double mass_damping, double shear_modulus) const {
+  if (density_factor_.empty())
+    return stable_time_step_of(min_altitude_, mass_damping, shear_modulus);
+  double best = std::numeric_limits<double>::infinity();
+  for (int e = 0; e < num_tets(); ++e)
+    best = std::min(best, element_time_step(e, mass_damping, shear_modulus));
+  return best;
+}
+
+SolidModel::MassScaling SolidModel::scale_masses(double dt, double mass_damping, double G) {
+  const int ne = num_tets();
+  MassScaling r;
+  density_factor_.assign(ne, 1.0);
+  double mass = 0, added = 0;
+  for (int e = 0; e < ne; ++e) {
+    const double m = material_.density * ref_[e].volume;
+    mass += m;
+    if (stable_time_step_of(altitude_[e], mass_damping, G) >= dt) continue;
+    // The limit grows monotonically with the density (the viscous limit as rho, the elastic one
+    // as sqrt(rho)): bisect on log rho for the density whose limit is dt.
+    double lo = 0.0, hi = std::log(1e12);
+    for (int k = 0; k < 80; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      const double rho = material_.density * std::exp(mid);
+      (stable_time_step_of(altitude_[e], mass_damping, G, rho) < dt ? lo : hi) = mid;
+    }
+    density_factor_[e] = std::exp(hi);
+    added += m * (density_factor_[e] - 1.0);
+    r.max_density_factor = std::max(r.max_density_factor, density_factor_[e]);
+    ++r.elements;
+  }
+  std::fill(mass_.begin(), mass_.end(), 0.0);
+  for (int e = 0; e < ne; ++e)
+    for (int a = 0; a < 4; ++a)
+      mass_[mesh_.tets[e][a]] += 0.25 * material_.density * density_factor_[e] * ref_[e].volume;
+  r.added_mass_fraction = added / mass;
+  return r;
+}
+
+double SolidModel::stable_time_step_of(double h, double mass_damping, double G, double rho) const {
   const double nu = material_.poisson;
   const double lambda = 2.0 * G * nu / (1.0 - 2.0 * nu);
   const double modulus = lambda + 2.0 * G;  // P-wave modulus
-  const double cp = std::sqrt(modulus / material_.density);
+  const double cp = std::sqrt(modulus / (rho > 0 ? rho : material_.density));
   const double omega_max = 2.0 * cp / h;
   // Eq 2.45's 2 mu D gives the P wave a viscosity 2 mu, i.e. a damping ratio mu omega / modulus.
   const double xi = material_.damping * omega_max / modulus + 0.5 * mass_damping / omega_max;

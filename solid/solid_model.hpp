@@ -51,12 +51,31 @@ class SolidModel {
   double stable_time_step(double mass_damping = 0.0) const {
     return stable_time_step(mass_damping, material_.max_shear_modulus());
   }
-  /// The same limit for a wall whose stiffest element has shear modulus G.
-  double stable_time_step(double mass_damping, double shear_modulus) const {
-    return stable_time_step_of(min_altitude_, mass_damping, shear_modulus);
+  /// The same limit for a wall whose stiffest element has shear modulus G (every element's own
+  /// density once masses are scaled).
+  double stable_time_step(double mass_damping, double shear_modulus) const;
+  /// The limit of one element of smallest altitude h (cm), shear modulus G (Ba) and density rho
+  /// (g/cm^3; the material's when omitted).
+  double stable_time_step_of(double h, double mass_damping, double shear_modulus,
+                             double rho = 0.0) const;
+  /// The limit of element e at shear modulus G, with its own altitude and density.
+  double element_time_step(int e, double mass_damping, double shear_modulus) const {
+    return stable_time_step_of(
+        altitude_[e], mass_damping, shear_modulus,
+        density_factor_.empty() ? 0.0 : material_.density * density_factor_[e]);
   }
-  /// The limit of one element of smallest altitude h (cm) and shear modulus G (Ba).
-  double stable_time_step_of(double h, double mass_damping, double shear_modulus) const;
+
+  /// What selective mass scaling added.
+  struct MassScaling {
+    int elements = 0;                ///< elements whose density was raised
+    double added_mass_fraction = 0;  ///< added mass over the wall's mass
+    double max_density_factor = 1;
+  };
+  /// Selective mass scaling (LS-DYNA's DT2MS, the practice of quasi-static explicit runs): raises
+  /// the density of every element whose limit at shear modulus G (Ba) lies below dt (s) until it
+  /// reaches dt, and rebuilds the lumped masses. Mass-proportional damping c (1/s) as in
+  /// stable_time_step. Call before a solver is built on this model.
+  MassScaling scale_masses(double dt, double mass_damping, double shear_modulus);
   double min_altitude() const { return min_altitude_; }
   /// Each element's smallest reference altitude (cm).
   std::span<const double> altitudes() const { return altitude_; }
@@ -73,6 +92,7 @@ class SolidModel {
   std::vector<TetReference> ref_;
   std::vector<double> mass_;
   std::vector<double> altitude_;
+  std::vector<double> density_factor_;  // per element; empty without mass scaling
   double min_altitude_ = 0;
   // Node -> (element * 4 + local) slots, CSR; element forces live in element_force_.
   std::vector<int> node_slot_start_, node_slots_;

@@ -203,6 +203,15 @@ SolidSetup read_solid_setup(const Scene& scene, const Node& root) {
     s.mass_damping = solve->quantity("mass_damping", Dim::frequency, 0.0);
     UROSIM_CHECK(!s.quasi_static || s.mass_damping == 0, solve->path_of("mass_damping"),
                  ": dynamic relaxation estimates its own damping; remove it or use mode: dynamic");
+    if (auto ms = solve->optional_child("mass_scaling")) {
+      s.mass_scaling_dt = ms->quantity("dt", Dim::time);
+      UROSIM_CHECK(*s.mass_scaling_dt > 0, ms->path_of("dt"), ": ", *s.mass_scaling_dt,
+                   " s must be > 0");
+      UROSIM_CHECK(!s.quasi_static, ms->path(),
+                   ": mass scaling is for dynamic runs (a relaxation's masses are fictitious "
+                   "already); remove it or use mode: dynamic");
+      ms->done();
+    }
     solve->done();
   }
   UROSIM_CHECK(s.quasi_static || s.end_time > 0, time.path_of("end"),

@@ -29,6 +29,8 @@ struct SolidSetup {
   bool quasi_static = false;
   RelaxationOptions relaxation;
   double mass_damping = 0;  ///< dynamic runs: a fixed mass-proportional coefficient (1/s)
+  /// solve.mass_scaling.dt: every element's limit raised to it by its density (dynamic runs).
+  std::optional<double> mass_scaling_dt;
 
   std::optional<double> dt;  ///< nullopt: auto
   double safety = 0.9;       ///< auto dt = safety x stable limit

@@ -32,27 +32,30 @@ class TimeStepControl {
   bool adaptive() const { return adaptive_; }
   /// The first step (s).
   double initial() const { return limit(0.0); }
+  /// The shear modulus the first step assumes (Ba): what mass scaling scales for.
+  double initial_modulus() const { return modulus(0.0); }
   /// The step after one whose elements reached `stats`, from the current step `dt` (s).
   double next(const ElementStats& stats, double dt) const {
     if (!adaptive_) return dt;
     const auto& eps = stats.eps_eq;
     if (eps.empty()) return std::min(limit(0.0), 1.01 * dt);
     const auto& table = *model_.material().table;
-    const auto h = model_.altitudes();
     double best = std::numeric_limits<double>::infinity();
     const int n = static_cast<int>(eps.size());
 #pragma omp parallel for schedule(static) reduction(min : best)
     for (int e = 0; e < n; ++e)
       best = std::min(
-          best, model_.stable_time_step_of(h[e], c_, table.max_modulus_up_to(1.2 * eps[e] + 0.02)));
+          best, model_.element_time_step(e, c_, table.max_modulus_up_to(1.2 * eps[e] + 0.02)));
     return std::min(safety_ * std::min(effects_limit_, best), 1.01 * dt);
   }
 
  private:
   double limit(double eps_max) const {
-    const double g = adaptive_ ? model_.material().table->max_modulus_up_to(1.2 * eps_max + 0.02)
-                               : model_.material().max_shear_modulus();
-    return safety_ * std::min(effects_limit_, model_.stable_time_step(c_, g));
+    return safety_ * std::min(effects_limit_, model_.stable_time_step(c_, modulus(eps_max)));
+  }
+  double modulus(double eps_max) const {
+    return adaptive_ ? model_.material().table->max_modulus_up_to(1.2 * eps_max + 0.02)
+                     : model_.material().max_shear_modulus();
   }
   const SolidModel& model_;
   double effects_limit_, safety_, c_;

@@ -5,17 +5,17 @@
 //
 // Bounds, and why:
 // - the smoothed peak contact pressure lies in the clinical 20-40 mmHg (Kiil's urometrogram, the
-//   band the traction was calibrated to: configs/sweeps/ch5_contraction_load.yaml; measured 25.3)
-//   and the pulse lasts 1.5-3.5 s (acceptance 1; the thesis 2.3 s; measured 2.23 s); the constant
+//   band the traction was calibrated to: configs/sweeps/ch5_contraction_load.yaml; measured 31.0)
+//   and the pulse lasts 1.5-3.5 s (acceptance 1; the thesis 2.3 s; measured 2.39 s); the constant
 //   window's pulse is shorter (the thesis: 1.25 s against 2.3 s);
-// - the lumen surfaces never cross by more than 5% of the wall thickness (measured 2.4%); the
+// - doubling the contact penalty moves the peak by less than 10% (acceptance 1; measured +0.8%);
+// - the lumen surfaces never cross by more than 5% of the wall thickness (measured 0.33%); the
 //   energy balance closes to round-off (bound 1e-9, far inside acceptance 3's 2%: the work terms
-//   use the midpoint velocity), and the centres stay within 0.05 cm (acceptance 2; 0.013 cm);
+//   use the midpoint velocity), and the centres stay within 0.05 cm (acceptance 2; 0.012 cm);
 // - the drug and overload cases run through at the scene's damping, and the smallest lumen area
 //   falls monotonically with the load (acceptance 4).
-// DISABLED_ (open in issue 3; README "Open"): the lumen staying closed at the probe (below 6% of
-// the open area; measured 0.068), the peak within 10% when the penalty doubles (measured +25%),
-// and Mesh 3 against Mesh 4 within 10% (acceptance 6; not yet run).
+// DISABLED_ (open in issue 3; README "Open"): the lumen closing at the probe (below 6% of the open
+// area; measured 0.139), and Mesh 3 against Mesh 4 within 10% (acceptance 6; not yet run).
 #include <cmath>
 #include <filesystem>
 #include <fstream>

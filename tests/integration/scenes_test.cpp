@@ -4,6 +4,7 @@
 // run (to 1e-12).
 #include <cmath>
 #include <fstream>
+#include <sstream>
 
 #include "integration/solid_run.hpp"
 #include "solid/materials/wall_material.hpp"
@@ -101,6 +102,30 @@ TEST(ConstantTable, ReproducesTheLinearWall) {
   ASSERT_EQ(tab.status, 0) << tab.log;
   for (const char* key : {"outer_radial_displacement_mid", "max_von_mises"})
     EXPECT_NEAR(tab.result(key), lin.result(key), 1e-12 * std::abs(lin.result(key))) << key;
+}
+
+// Selective mass scaling (solve.mass_scaling) to twice the tube's own limit: the run's limit is
+// the target and its step the safety factor times it (1e-9: the bisection's), the summary says
+// what was added, and the energy balance still closes (the masses are fixed for the run).
+TEST(MassScaling, TheTubeStepsAtItsTarget) {
+  const std::vector<std::string> common = {"solid.mesh.length=1 cm",   "solid.mesh.around=12",
+                                           "solid.mesh.through=2",     "solid.mesh.along=6",
+                                           "solid.solve.mode=dynamic", "time.end=2 ms"};
+  const auto base = run_solid("configs/thick_tube_linear.yaml", common, "mass_scaling_base");
+  ASSERT_EQ(base.status, 0) << base.log;
+  const double limit = base.summary["time_step"]["stable_limit"].as<double>();
+  auto scaled_keys = common;
+  std::ostringstream target;
+  target.precision(17);
+  target << 2 * limit;
+  scaled_keys.push_back("solid.solve.mass_scaling={dt: " + target.str() + " s}");
+  const auto scaled = run_solid("configs/thick_tube_linear.yaml", scaled_keys, "mass_scaling_2x");
+  ASSERT_EQ(scaled.status, 0) << scaled.log;
+  EXPECT_NEAR(scaled.summary["time_step"]["stable_limit"].as<double>(), 2 * limit, 1e-9 * limit);
+  EXPECT_NEAR(scaled.summary["time_step"]["solid_dt"].as<double>(), 0.9 * 2 * limit, 1e-9 * limit);
+  EXPECT_GT(scaled.summary["mass_scaling"]["elements_scaled"].as<long>(), 0);
+  EXPECT_GT(scaled.summary["mass_scaling"]["added_mass_fraction"].as<double>(), 0.0);
+  EXPECT_LT(scaled.result("energy_imbalance_relative"), 1e-9);
 }
 
 }  // namespace

@@ -84,5 +84,53 @@ TEST(TimeStepControl, ElementByElementLimit) {
   EXPECT_DOUBLE_EQ(control.next(stats, 0.5 * dt), 0.505 * dt);
 }
 
+// Selective mass scaling to three times the wall's limit: every element reaches the target (to
+// the bisection's 1e-9), the elements already above it keep their density, the lumped masses add
+// up to the wall's mass plus the added mass reported, and the model's own limit becomes the target.
+// The density an independent evaluation of the limit needs (omega = 2 sqrt(M / rho) / h, xi =
+// mu omega / M: the viscous limit grows as rho, the elastic one as sqrt(rho)) gives the target too.
+TEST(MassScaling, EveryElementReachesTheTargetAndTheMassesAddUp) {
+  SolidModel model = fung_tube();
+  const double g = model.material().table->max_modulus_up_to(0.02), mu = 1.0, nu = 0.35;
+  const double before = model.stable_time_step(0.0, g);
+  double wall_mass = 0;
+  for (double m : model.mass())
+    wall_mass += m;
+  const int n = model.num_tets();
+  std::vector<double> unscaled(n);
+  for (int e = 0; e < n; ++e)
+    unscaled[e] = model.element_time_step(e, 0.0, g);
+  const double target = 3.0 * before;
+  const auto ms = model.scale_masses(target, 0.0, g);
+  ASSERT_GT(ms.elements, 0);
+  EXPECT_GT(ms.max_density_factor, 1.0);
+  int scaled = 0;
+  const auto h = model.altitudes();
+  for (int e = 0; e < n; ++e) {
+    const double dt = model.element_time_step(e, 0.0, g);
+    if (unscaled[e] >= target) {
+      EXPECT_DOUBLE_EQ(dt, unscaled[e]) << "element " << e;
+      continue;
+    }
+    ++scaled;
+    EXPECT_NEAR(dt, target, 1e-9 * target) << "element " << e;
+    // The density that gives dt, by the formula (lambda + 2G = M).
+    const double M = 2 * g * nu / (1 - 2 * nu) + 2 * g;
+    double lo = 1, hi = 1e12;
+    for (int k = 0; k < 200; ++k) {
+      const double rho = std::sqrt(lo * hi), omega = 2 * std::sqrt(M / rho) / h[e];
+      const double xi = mu * omega / M;
+      (2 / omega * (std::sqrt(1 + xi * xi) - xi) < target ? lo : hi) = rho;
+    }
+    EXPECT_NEAR(model.stable_time_step_of(h[e], 0.0, g, hi), target, 1e-9 * target);
+  }
+  EXPECT_EQ(scaled, ms.elements);
+  double total = 0;
+  for (double m : model.mass())
+    total += m;
+  EXPECT_NEAR(total, wall_mass * (1 + ms.added_mass_fraction), 1e-12 * total);
+  EXPECT_NEAR(model.stable_time_step(0.0, g), target, 1e-9 * target);
+}
+
 }  // namespace
 }  // namespace urosim::solid
