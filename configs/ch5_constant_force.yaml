@@ -7,7 +7,7 @@
 # The traction, 9.6 kPa (2400 dyn per node with Eq 5.41's 0.025 cm^2), is calibrated once on the
 # quick time-window scene to the clinical 20-40 mmHg peak (configs/sweeps/ch5_contraction_load.yaml,
 # README): 6.4 kPa gives 15 mmHg there and 12.8 kPa 48 mmHg; the thesis's 1200 dyn converted
-# (4.8 kPa) less.
+# (4.8 kPa) 5.5 mmHg.
 #
 # Wall: the thesis does not say which wall chapter 5 used. Its linear 5 kPa wall cannot carry a
 # contraction of clinical strength: its bulk modulus is 55.6 kPa, so 3 kPa on a closed section
