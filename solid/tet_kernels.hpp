@@ -105,6 +105,16 @@ inline TetResponse tet_response(const std::array<const double*, 4>& x,
   return r;
 }
 
+/// Nodes 1-3 take the columns of f123 = -V0 P Dm^-T, node 0 minus their sum (f[3 a + c]).
+inline void write_node_forces(const Mat3& f123, double* f) {
+  for (int c = 0; c < 3; ++c) {
+    f[3 + c] = f123(c, 0);
+    f[6 + c] = f123(c, 1);
+    f[9 + c] = f123(c, 2);
+    f[c] = -(f123(c, 0) + f123(c, 1) + f123(c, 2));
+  }
+}
+
 /// The element loop's fast path: the same nodal forces as tet_response, from the first Piola
 /// stress written with the cofactor cof F = J F^-T, which needs no inverse and no F F^T:
 ///   P = T cof F = a [G a J F + (3K e_s - G) cof F + 2 mu D cof F],  a = |J|^(-2/3),
@@ -136,13 +146,7 @@ inline double tet_forces(const std::array<const double*, 4>& x,
     const Mat3 L = edge_matrix(v) * ref.dm_inv * cof.transpose() / J;
     P.noalias() += mu_bar * (L + L.transpose()) * cof;
   }
-  const Mat3 f123 = (-ref.volume * a) * P * ref.dm_inv.transpose();
-  for (int c = 0; c < 3; ++c) {
-    f[3 + c] = f123(c, 0);
-    f[6 + c] = f123(c, 1);
-    f[9 + c] = f123(c, 2);
-    f[c] = -(f123(c, 0) + f123(c, 1) + f123(c, 2));
-  }
+  write_node_forces((-ref.volume * a) * P * ref.dm_inv.transpose(), f);
   return J;
 }
 

@@ -80,13 +80,7 @@ inline double tet_forces_potential(const std::array<const double*, 4>& x,
     const Mat3 L = edge_matrix(v) * ref.dm_inv * cof.transpose() / J;
     P.noalias() += (mu_bar / std::cbrt(J * J)) * (L + L.transpose()) * cof;
   }
-  const Mat3 f123 = -ref.volume * P * ref.dm_inv.transpose();
-  for (int c = 0; c < 3; ++c) {
-    f[3 + c] = f123(c, 0);
-    f[6 + c] = f123(c, 1);
-    f[9 + c] = f123(c, 2);
-    f[c] = -(f123(c, 0) + f123(c, 1) + f123(c, 2));
-  }
+  write_node_forces(-ref.volume * P * ref.dm_inv.transpose(), f);
   return J;
 }
 
