@@ -32,11 +32,11 @@
 
 namespace urosim::solid {
 
-/// First Piola stress of the potential at F; `modulus(eps)` returns G (Ba). Also returns eps and
-/// the G used at eps.
+/// First Piola stress of the potential at F; `modulus(eps)` returns G (Ba). Also returns eps, the
+/// G used at eps and cof F (for the damping term).
 template <typename ModulusFn>
-inline Mat3 potential_piola(const Mat3& F, double nu, ModulusFn&& modulus, double& eps, double& g) {
-  Mat3 cof;
+inline Mat3 potential_piola(const Mat3& F, double nu, ModulusFn&& modulus, double& eps, double& g,
+                            Mat3& cof) {
   cof.col(0) = F.col(1).cross(F.col(2));
   cof.col(1) = F.col(2).cross(F.col(0));
   cof.col(2) = F.col(0).cross(F.col(1));
@@ -57,7 +57,8 @@ template <typename ModulusFn>
 inline Mat3 potential_cauchy(const Mat3& F, const Mat3& D, double nu, double mu_bar,
                              ModulusFn&& modulus, double& eps, double& g) {
   const double J = F.determinant();
-  return potential_piola(F, nu, modulus, eps, g) * F.transpose() / J +
+  Mat3 cof;
+  return potential_piola(F, nu, modulus, eps, g, cof) * F.transpose() / J +
          (2.0 * mu_bar / std::cbrt(J * J)) * D;
 }
 
@@ -70,13 +71,10 @@ inline double tet_forces_potential(const std::array<const double*, 4>& x,
                                    double nu, double mu_bar, ModulusFn&& modulus, double* f,
                                    double& eps_eq, double& g) {
   const Mat3 F = edge_matrix(x) * ref.dm_inv;
-  Mat3 P = potential_piola(F, nu, modulus, eps_eq, g);
-  const double J = F.determinant();
+  Mat3 cof;
+  Mat3 P = potential_piola(F, nu, modulus, eps_eq, g, cof);
+  const double J = F.col(0).dot(cof.col(0));
   if constexpr (kDamped) {
-    Mat3 cof;
-    cof.col(0) = F.col(1).cross(F.col(2));
-    cof.col(1) = F.col(2).cross(F.col(0));
-    cof.col(2) = F.col(0).cross(F.col(1));
     const Mat3 L = edge_matrix(v) * ref.dm_inv * cof.transpose() / J;
     P.noalias() += (mu_bar / std::cbrt(J * J)) * (L + L.transpose()) * cof;
   }

@@ -31,8 +31,9 @@ ShearModulusTable fung_table() {
 Mat3 potential(const ShearModulusTable& t, const Mat3& F) {
   double eps = 0, g = 0;
   bool clamped = false;
+  Mat3 cof;
   return potential_piola(
-      F, kNu, [&](double s) { return t(s, clamped); }, eps, g);
+      F, kNu, [&](double s) { return t(s, clamped); }, eps, g, cof);
 }
 
 // Eq 2.45 with G(Eq 3.24), the first Piola stress J T F^-T of tet_kernels.hpp.
