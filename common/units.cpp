@@ -40,6 +40,7 @@ constexpr std::array kUnits{
     Unit{Dim::pressure, "Ba", 1.0},
     Unit{Dim::pressure, "Pa", 10.0},
     Unit{Dim::pressure, "kPa", 1e4},
+    Unit{Dim::pressure, "MPa", 1e7},
     Unit{Dim::pressure, "mmHg", 133.322387415 * 10.0},  // conventional mmHg, in Pa
     Unit{Dim::pressure, "cmH2O", 98.0665 * 10.0},       // conventional cmH2O, in Pa
     Unit{Dim::pressure, "dyn/cm2", 1.0},

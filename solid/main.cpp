@@ -120,9 +120,12 @@ int run(const Args& args, Summary& summary, fs::path& out) {
   const double c_mass = setup.quasi_static ? 0.0 : setup.mass_damping;
   SolidModel scaled_model(std::move(setup.mesh), std::move(setup.material));
   if (setup.mass_scaling_dt) {
-    const double g = TimeStepControl(scaled_model, std::numeric_limits<double>::infinity(), 1.0,
-                                     c_mass, !setup.dt)
-                         .initial_modulus();
+    const double g =
+        setup.mass_scaling_modulus
+            ? *setup.mass_scaling_modulus / (2.0 * (1.0 + scaled_model.material().poisson))
+            : TimeStepControl(scaled_model, std::numeric_limits<double>::infinity(), 1.0, c_mass,
+                              !setup.dt)
+                  .initial_modulus();
     const auto ms = scaled_model.scale_masses(*setup.mass_scaling_dt, c_mass, g);
     summary.set("mass_scaling", "dt", *setup.mass_scaling_dt);
     summary.set("mass_scaling", "elements_scaled", static_cast<long>(ms.elements));

@@ -46,6 +46,7 @@ SolidModel::SolidModel(TetMesh mesh, WallMaterial material)
       ++count[t[a] + 1];
     }
   }
+  update_wave_factors();
   for (int i = 0; i < nn; ++i)
     count[i + 1] += count[i];
   node_slot_start_ = count;
@@ -192,6 +193,14 @@ double SolidModel::stable_time_step(double mass_damping, double shear_modulus) c
   return best;
 }
 
+void SolidModel::update_wave_factors() {
+  const double nu = material_.poisson;
+  p_wave_per_g_ = 2.0 * nu / (1.0 - 2.0 * nu) + 2.0;
+  wave_factor_.resize(num_tets());
+  for (int e = 0; e < num_tets(); ++e)
+    wave_factor_[e] = 4.0 / (mass_density(e) * altitude_[e] * altitude_[e]);
+}
+
 SolidModel::MassScaling SolidModel::scale_masses(double dt, double mass_damping, double G) {
   const int ne = num_tets();
   MassScaling r;
@@ -214,11 +223,13 @@ SolidModel::MassScaling SolidModel::scale_masses(double dt, double mass_damping,
     r.max_density_factor = std::max(r.max_density_factor, density_factor_[e]);
     ++r.elements;
   }
+  if (reference_mass_.empty()) reference_mass_ = mass_;
   std::fill(mass_.begin(), mass_.end(), 0.0);
   for (int e = 0; e < ne; ++e)
     for (int a = 0; a < 4; ++a)
       mass_[mesh_.tets[e][a]] += 0.25 * material_.density * density_factor_[e] * ref_[e].volume;
   r.added_mass_fraction = added / mass;
+  update_wave_factors();
   return r;
 }
 

@@ -30,6 +30,10 @@ class SolidModel {
   int num_tets() const { return mesh_.num_tets(); }
   /// Lumped nodal masses (g): a quarter of each element's mass to each of its nodes.
   std::span<const double> mass() const { return mass_; }
+  /// The lumped masses of the material's density, before any mass scaling (g).
+  std::span<const double> reference_mass() const {
+    return reference_mass_.empty() ? std::span<const double>(mass_) : reference_mass_;
+  }
 
   /// Internal forces (dyn, 3 per node; the force the wall exerts on its nodes) at positions x and
   /// velocities v. Deterministic for any thread count: elements write their own slots, then each
@@ -65,6 +69,20 @@ class SolidModel {
         density_factor_.empty() ? 0.0 : material_.density * density_factor_[e]);
   }
 
+  /// 2 / element_time_step(e, 0, G), in closed form for the step control's loop over every
+  /// element each step: omega^2 = M s_e (M the P-wave modulus, s_e = 4 / (rho_e h_e^2)) and
+  /// xi = mu omega / M give 2 / dt = omega (sqrt(1 + xi^2) + xi) = sqrt(s_e (M + mu^2 s_e)) + mu
+  /// s_e.
+  double element_rate(int e, double shear_modulus) const {
+    const double s = wave_factor_[e], mu = material_.damping;
+    return std::sqrt(s * (p_wave_per_g_ * shear_modulus + mu * mu * s)) + mu * s;
+  }
+
+  /// Element e's density (g/cm^3): the material's, times its mass-scaling factor.
+  double mass_density(int e) const {
+    return material_.density * (density_factor_.empty() ? 1.0 : density_factor_[e]);
+  }
+
   /// What selective mass scaling added.
   struct MassScaling {
     int elements = 0;                ///< elements whose density was raised
@@ -90,9 +108,12 @@ class SolidModel {
   TetMesh mesh_;
   WallMaterial material_;
   std::vector<TetReference> ref_;
-  std::vector<double> mass_;
+  std::vector<double> mass_, reference_mass_;  // the latter only once masses are scaled
   std::vector<double> altitude_;
   std::vector<double> density_factor_;  // per element; empty without mass scaling
+  std::vector<double> wave_factor_;     // per element: 4 / (rho h^2) (1 / (Ba s^2))
+  double p_wave_per_g_ = 0;             // (lambda + 2 G) / G
+  void update_wave_factors();
   double min_altitude_ = 0;
   // Node -> (element * 4 + local) slots, CSR; element forces live in element_force_.
   std::vector<int> node_slot_start_, node_slots_;

@@ -207,6 +207,11 @@ SolidSetup read_solid_setup(const Scene& scene, const Node& root) {
       s.mass_scaling_dt = ms->quantity("dt", Dim::time);
       UROSIM_CHECK(*s.mass_scaling_dt > 0, ms->path_of("dt"), ": ", *s.mass_scaling_dt,
                    " s must be > 0");
+      if (ms->has("modulus")) {
+        s.mass_scaling_modulus = ms->quantity("modulus", Dim::pressure);
+        UROSIM_CHECK(*s.mass_scaling_modulus > 0, ms->path_of("modulus"), ": ",
+                     *s.mass_scaling_modulus, " Ba must be > 0");
+      }
       UROSIM_CHECK(!s.quasi_static, ms->path(),
                    ": mass scaling is for dynamic runs (a relaxation's masses are fictitious "
                    "already); remove it or use mode: dynamic");

@@ -31,6 +31,9 @@ struct SolidSetup {
   double mass_damping = 0;  ///< dynamic runs: a fixed mass-proportional coefficient (1/s)
   /// solve.mass_scaling.dt: every element's limit raised to it by its density (dynamic runs).
   std::optional<double> mass_scaling_dt;
+  /// solve.mass_scaling.modulus: the Young's modulus (Ba) the scaled limits hold at; default the
+  /// wall's initial one.
+  std::optional<double> mass_scaling_modulus;
 
   std::optional<double> dt;  ///< nullopt: auto
   double safety = 0.9;       ///< auto dt = safety x stable limit

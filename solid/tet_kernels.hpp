@@ -143,8 +143,9 @@ inline double tet_forces(const std::array<const double*, 4>& x,
   const double es = 0.5 * (1.0 / a - 1.0);
   Mat3 P = (G * a * J) * F + (three_k * es - G) * cof;
   if constexpr (kDamped) {
-    const Mat3 L = edge_matrix(v) * ref.dm_inv * cof.transpose() / J;
-    P.noalias() += mu_bar * (L + L.transpose()) * cof;
+    const Mat3 Fdot = edge_matrix(v) * ref.dm_inv;
+    const Mat3 L = (1.0 / J) * (Fdot * cof.transpose());
+    P.noalias() += mu_bar * ((L + L.transpose()) * cof);
   }
   write_node_forces((-ref.volume * a) * P * ref.dm_inv.transpose(), f);
   return J;

@@ -42,10 +42,18 @@ class TimeStepControl {
     const auto& table = *model_.material().table;
     double best = std::numeric_limits<double>::infinity();
     const int n = static_cast<int>(eps.size());
+    if (c_ == 0) {
+      double rate = 0;
+#pragma omp parallel for schedule(static) reduction(max : rate)
+      for (int e = 0; e < n; ++e)
+        rate = std::max(rate, model_.element_rate(e, table.max_modulus_up_to(1.2 * eps[e] + 0.02)));
+      best = 2.0 / rate;
+    } else {
 #pragma omp parallel for schedule(static) reduction(min : best)
-    for (int e = 0; e < n; ++e)
-      best = std::min(
-          best, model_.element_time_step(e, c_, table.max_modulus_up_to(1.2 * eps[e] + 0.02)));
+      for (int e = 0; e < n; ++e)
+        best = std::min(
+            best, model_.element_time_step(e, c_, table.max_modulus_up_to(1.2 * eps[e] + 0.02)));
+    }
     return std::min(safety_ * std::min(effects_limit_, best), 1.01 * dt);
   }
 

@@ -133,19 +133,25 @@ Contact::Contact(const Node& node, const SolidModel& model) {
 
   // The contact spring of node i: omega^2 = 4 (k_n / 2) A_i / m_i (see stable_time_step).
   const auto mass = model.mass();
-  double area_per_mass = 0;
-  for (int i = 0; i < n; ++i)
-    area_per_mass = std::max(area_per_mass, ref_node_area_[i] / mass[nodes_[i]]);
+  auto max_area_per_mass = [&](std::span<const double> m) {
+    double r = 0;
+    for (int i = 0; i < n; ++i)
+      r = std::max(r, ref_node_area_[i] / m[nodes_[i]]);
+    return r;
+  };
+  const double area_per_mass = max_area_per_mass(mass);
   if (factor) {
     k_n_ = *factor * k_ref;
   } else {
     // auto: the stiffest spring that costs the undamped wall kAutoStepCost of its step,
     // omega_c^2 = omega_w^2 (1 / (1 - cost)^2 - 1) with omega_w = 2 c_p / h_min (the P wave).
+    // Both at the material's density: the penalty is the mesh's and the wall's, and mass
+    // scaling, which lifts the step of this spring with the wall's, leaves it as it is.
     const double lambda = 2.0 * g_max * mat.poisson / (1.0 - 2.0 * mat.poisson);
     const double omega_w = 2.0 * std::sqrt((lambda + 2.0 * g_max) / mat.density) / h_min;
     const double keep = 1.0 - kAutoStepCost;
     const double omega_c2 = omega_w * omega_w * (1.0 / (keep * keep) - 1.0);
-    k_n_ = omega_c2 / (2.0 * area_per_mass);
+    k_n_ = omega_c2 / (2.0 * max_area_per_mass(model.reference_mass()));
   }
   // Central differences with damping ratio xi at omega: omega dt <= 2 (sqrt(1 + xi^2) - xi).
   dt_contact_ = 2.0 / std::sqrt(2.0 * k_n_ * area_per_mass) *

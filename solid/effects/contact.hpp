@@ -25,7 +25,8 @@
 /// Penalty: `penalty: auto` (default) takes the stiffest k_n whose spring costs the undamped wall a
 /// quarter of its explicit step: omega_c^2 = omega_w^2 (1 / 0.75^2 - 1), omega_w = 2 c_p / h_min
 /// (the wall's P-wave limit, h_min its smallest altitude), omega_c^2 = 2 k_n max(A_node / m_node)
-/// (stable_time_step). It adapts to the mesh: where the smallest element lies inside the wall and
+/// (stable_time_step), both at the material's density: mass scaling lifts the spring's step, not
+/// its stiffness. It adapts to the mesh: where the smallest element lies inside the wall and
 /// the lumen nodes are heavy (the Mesh 4 ureter: one element through the wall) k_n comes out at
 /// 11 E_max / h_min, on finer tubes 2-6. A number is a factor on k_ref = E_max / h_min (Ba/cm),
 /// E_max = 2 (1 + nu) x the largest shear modulus the wall can use (the table's maximum: the

@@ -50,6 +50,11 @@ ShearModulusTable::ShearModulusTable(std::vector<double> strains, std::vector<do
     const std::string err = row_error(eps_[i], g_[i], i ? &eps_[i - 1] : nullptr);
     UROSIM_CHECK(err.empty(), "shear-modulus table, row ", i + 1, ": ", err);
   }
+  const double spacing = (eps_.back() - eps_.front()) / static_cast<double>(eps_.size() - 1);
+  bool even = true;
+  for (std::size_t i = 1; i < eps_.size(); ++i)
+    even = even && std::abs(eps_[i] - eps_[i - 1] - spacing) <= 1e-9 * spacing;
+  if (even) inv_spacing_ = 1.0 / spacing;
   running_max_.resize(g_.size());
   for (std::size_t i = 0; i < g_.size(); ++i)
     running_max_[i] = i ? std::max(running_max_[i - 1], g_[i]) : g_[i];
@@ -107,11 +112,24 @@ double ShearModulusTable::operator()(double eps, bool& clamped) const {
     if (eps > eps_.back()) clamped = true;
     return g_.back();
   }
-  // eps_.front() <= eps < eps_.back(), so the bound lies in [1, size - 1].
-  const auto i =
-      static_cast<std::size_t>(std::upper_bound(eps_.begin(), eps_.end(), eps) - eps_.begin());
+  const std::size_t i = row_above(eps);
   const double t = (eps - eps_[i - 1]) / (eps_[i] - eps_[i - 1]);
   return g_[i - 1] + t * (g_[i] - g_[i - 1]);
+}
+
+std::size_t ShearModulusTable::row_above(double eps) const {
+  // The bound lies in [1, size - 1].
+  if (inv_spacing_ == 0)
+    return static_cast<std::size_t>(std::upper_bound(eps_.begin(), eps_.end(), eps) - eps_.begin());
+  const std::size_t last = eps_.size() - 1;
+  std::size_t i = std::min(
+      last, 1 + static_cast<std::size_t>(static_cast<long>((eps - eps_.front()) * inv_spacing_)));
+  // Rounding can put the guess one row off: the same row as the search, exactly.
+  while (i > 1 && eps_[i - 1] > eps)
+    --i;
+  while (i < last && eps_[i] <= eps)
+    ++i;
+  return i;
 }
 
 double ShearModulusTable::max_modulus() const {
@@ -121,7 +139,10 @@ double ShearModulusTable::max_modulus() const {
 double ShearModulusTable::max_modulus_up_to(double eps) const {
   bool clamped = false;
   const double g = (*this)(eps, clamped);
-  const auto rows = std::upper_bound(eps_.begin(), eps_.end(), eps) - eps_.begin();
+  // Rows at or below eps: none below the table, all beyond it.
+  const std::size_t rows = !(eps >= eps_.front()) ? 0
+                           : eps >= eps_.back()   ? eps_.size()
+                                                  : row_above(eps);
   return rows > 0 ? std::max(g, running_max_[rows - 1]) : g;
 }
 

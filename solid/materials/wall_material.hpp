@@ -28,6 +28,11 @@ class ShearModulusTable {
  private:
   std::vector<double> eps_, g_;
   std::vector<double> running_max_;  // max of g_[0..k]: max_modulus_up_to in O(log n)
+  // 1 / the row spacing when the strains are evenly spaced (a generated table): the row is
+  // computed, not searched (every element looks G up each step). 0 otherwise.
+  double inv_spacing_ = 0;
+  /// The upper_bound row of eps: the first with eps_[i] > eps (eps_.front() <= eps < eps_.back()).
+  std::size_t row_above(double eps) const;
 };
 
 /// Material constants. E = 2 G (1 + nu) with nu fixed; a table, when present, replaces G.

@@ -126,6 +126,16 @@ TEST(MassScaling, TheTubeStepsAtItsTarget) {
   EXPECT_GT(scaled.summary["mass_scaling"]["elements_scaled"].as<long>(), 0);
   EXPECT_GT(scaled.summary["mass_scaling"]["added_mass_fraction"].as<double>(), 0.0);
   EXPECT_LT(scaled.result("energy_imbalance_relative"), 1e-9);
+  // Scaled for a wall four times as stiff (`modulus`: 20 kPa for the 5 kPa tube), every element
+  // reaches the target there, so at the tube's own modulus the limit lies well above it, and the
+  // added mass is larger.
+  auto stiff_keys = scaled_keys;
+  stiff_keys.back() = "solid.solve.mass_scaling={dt: " + target.str() + " s, modulus: 20 kPa}";
+  const auto stiff = run_solid("configs/thick_tube_linear.yaml", stiff_keys, "mass_scaling_stiff");
+  ASSERT_EQ(stiff.status, 0) << stiff.log;
+  EXPECT_GT(stiff.summary["time_step"]["stable_limit"].as<double>(), 1.5 * 2 * limit);
+  EXPECT_GT(stiff.summary["mass_scaling"]["added_mass_fraction"].as<double>(),
+            scaled.summary["mass_scaling"]["added_mass_fraction"].as<double>());
 }
 
 }  // namespace

@@ -214,8 +214,8 @@ coupling: {scheme: implict}
                        "solid.flagged: expected true or false"));
   EXPECT_TRUE(contains(error_of([&] { solid.list("effects"); }), "solid.effects: expected a list"));
   EXPECT_EQ(error_of([&] { solid.quantity("young", Dim::pressure); }),
-            "solid.young: '5 kpa' — unknown unit 'kpa'; accepted: Ba, Pa, kPa, mmHg, cmH2O, "
-            "dyn/cm2");
+            "solid.young: '5 kpa' — unknown unit 'kpa'; accepted: Ba, Pa, kPa, MPa, mmHg, "
+            "cmH2O, dyn/cm2");
   EXPECT_TRUE(contains(error_of([&] { solid.quantities("pos", Dim::length); }),
                        "solid.pos.1: '2 s' — 's' is a time, expected a length"));
 

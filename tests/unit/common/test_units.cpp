@@ -49,6 +49,7 @@ TEST(Units, EveryUnitConvertsToCgs) {
       {"1 Pa", Dim::pressure, 10.0},
       {"5 kPa", Dim::pressure, 50000.0},
       {"4.8 kPa", Dim::pressure, 48000.0},
+      {"1 MPa", Dim::pressure, 1e7},
       {"1 mmHg", Dim::pressure, 1333.22387415},
       {"1 cmH2O", Dim::pressure, 980.665},
       {"7 dyn/cm2", Dim::pressure, 7.0},
@@ -90,7 +91,7 @@ TEST(Units, SpacingSignAndBareNumbers) {
 }
 
 TEST(Units, AcceptedListsAndNames) {
-  EXPECT_EQ(accepted_units(Dim::pressure), "Ba, Pa, kPa, mmHg, cmH2O, dyn/cm2");
+  EXPECT_EQ(accepted_units(Dim::pressure), "Ba, Pa, kPa, MPa, mmHg, cmH2O, dyn/cm2");
   EXPECT_EQ(accepted_units(Dim::time), "s, ms, us, min");
   EXPECT_EQ(accepted_units(Dim::frequency), "1/s, Hz");
   EXPECT_EQ(dim_name(Dim::pressure), "pressure");
@@ -99,7 +100,7 @@ TEST(Units, AcceptedListsAndNames) {
 
 TEST(Units, UnknownUnitNamesKeyValueAndAccepted) {
   EXPECT_EQ(error_of("5 kpa", Dim::pressure, "solid.material.young"),
-            "solid.material.young: '5 kpa' — unknown unit 'kpa'; accepted: Ba, Pa, kPa, mmHg, "
+            "solid.material.young: '5 kpa' — unknown unit 'kpa'; accepted: Ba, Pa, kPa, MPa, mmHg, "
             "cmH2O, dyn/cm2");
 }
 

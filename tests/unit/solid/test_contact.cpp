@@ -457,6 +457,24 @@ TEST(ContactEffect, TimeStepFollowsPenalty) {
               c.penalty_stiffness() / c1.penalty_stiffness());
 }
 
+// (6) Mass scaling leaves the auto penalty as it is (it is the mesh's and the wall's) and lifts
+// its step with the wall's: scaled to 4x the wall's limit, the surface nodes weigh 4.4x or more, so
+// the penalty's own step and the combined one more than double.
+TEST(ContactEffect, MassScalingKeepsThePenaltyAndLiftsItsStep) {
+  const SolidModel plain(spec_tube(), linear_wall(0.0));
+  SolidModel scaled(spec_tube(), linear_wall(0.0));
+  scaled.scale_masses(4.0 * plain.stable_time_step(), 0.0, scaled.material().shear_modulus);
+  double least_gain = 1e300;
+  for (int i = 0; i < plain.num_nodes(); ++i)
+    least_gain = std::min(least_gain, scaled.mass()[i] / plain.mass()[i]);
+  ASSERT_GT(least_gain, 4.0);
+  const Contact a = make_contact(plain, "{surface: inner}");
+  const Contact b = make_contact(scaled, "{surface: inner}");
+  EXPECT_DOUBLE_EQ(b.penalty_stiffness(), a.penalty_stiffness());
+  EXPECT_GT(b.penalty_time_step(), 2.0 * a.penalty_time_step());
+  EXPECT_GT(b.stable_time_step(), 2.0 * a.stable_time_step());
+}
+
 // Above 4000 surface nodes the per-node loops run on threads: 1 and 2 threads give the same
 // forces and outputs bit for bit (each node writes its own slots; sums run in node order).
 TEST(ContactEffect, ThreadsGiveTheSameBits) {

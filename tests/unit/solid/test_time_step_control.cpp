@@ -26,6 +26,43 @@ TEST(TimeStepControl, RunningMaximumEqualsScan) {
   }
 }
 
+// An evenly spaced table (a generated one, as configs/materials/ureter_fung.csv) computes its row
+// instead of searching it: the same G and the same running maximum as the search, at every strain,
+// the rows themselves (where rounding could put the computed row one off) and outside the table.
+TEST(TimeStepControl, EvenTableRowEqualsSearch) {
+  std::vector<double> eps, g, eps_uneven;
+  for (int k = 0; k <= 160; ++k) {
+    eps.push_back(0.0025 * k);
+    g.push_back(1000.0 + 7.0 * k + (k % 7 == 3 ? 500.0 : 0.0));  // not monotone
+  }
+  eps_uneven = eps;
+  eps_uneven[80] += 1e-6;  // no longer even: searched
+  const ShearModulusTable even(eps, g), uneven(eps_uneven, g);
+  auto search = [&](double e) {  // linear interpolation by std::upper_bound, the reference
+    if (!(e >= eps.front())) return g.front();
+    if (e >= eps.back()) return g.back();
+    const auto i = std::upper_bound(eps.begin(), eps.end(), e) - eps.begin();
+    const double t = (e - eps[i - 1]) / (eps[i] - eps[i - 1]);
+    return g[i - 1] + t * (g[i] - g[i - 1]);
+  };
+  std::vector<double> probes{-0.1, 0.41, 0.4, 1.0};
+  for (double e : eps)
+    probes.insert(probes.end(), {e, std::nextafter(e, -1.0), std::nextafter(e, 1.0)});
+  for (double e = 0.0; e < 0.4; e += 0.000731)
+    probes.push_back(e);
+  for (double e : probes) {
+    bool clamped = false;
+    EXPECT_EQ(even(e, clamped), search(e)) << "eps " << e;
+    double scan = search(e);
+    for (std::size_t k = 0; k < eps.size() && eps[k] <= e; ++k)
+      scan = std::max(scan, g[k]);
+    EXPECT_EQ(even.max_modulus_up_to(e), scan) << "eps " << e;
+    if (std::abs(e - 0.2) > 1e-5) {  // away from the moved row, the searched table agrees
+      EXPECT_EQ(uneven.max_modulus_up_to(e), scan) << "eps " << e;
+    }
+  }
+}
+
 SolidModel fung_tube() {
   TubeSpec s;
   s.inner_radius = 0.1;
@@ -130,6 +167,15 @@ TEST(MassScaling, EveryElementReachesTheTargetAndTheMassesAddUp) {
     total += m;
   EXPECT_NEAR(total, wall_mass * (1 + ms.added_mass_fraction), 1e-12 * total);
   EXPECT_NEAR(model.stable_time_step(0.0, g), target, 1e-9 * target);
+  // The step control's closed form follows the scaled densities; the reference masses stay.
+  for (int e = 0; e < n; ++e) {
+    const double dt = model.element_time_step(e, 0.0, g);
+    EXPECT_NEAR(model.element_rate(e, g), 2.0 / dt, 1e-12 * 2.0 / dt) << "element " << e;
+  }
+  double reference = 0;
+  for (double m : model.reference_mass())
+    reference += m;
+  EXPECT_NEAR(reference, wall_mass, 1e-12 * wall_mass);
 }
 
 }  // namespace
