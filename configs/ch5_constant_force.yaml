@@ -22,6 +22,9 @@
 # kinetic energy from 1 to 4000 erg and shook (README; tests/unit/solid/test_wall_energy.cpp).
 # The ends are held (the PUJ and UVJ are attached to the pelvis and the bladder): a free end of
 # this soft wall folds sideways under the contraction.
+# No mass scaling (ch5_time_window.yaml has it): this load switches on at once at each node, so the
+# wall's inertia and its damping ratio matter; scaled as the time window's (+341% mass) an element
+# inverts at 0.19 s on the quick variant.
 scene: ch5_constant_force
 time: {end: 6.5 s, solid_dt: auto}
 output:

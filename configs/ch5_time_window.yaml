@@ -23,6 +23,11 @@
 # kinetic energy from 1 to 4000 erg and shook (README; tests/unit/solid/test_wall_energy.cpp).
 # The ends are held (the PUJ and UVJ are attached to the pelvis and the bladder): a free end of
 # this soft wall folds sideways under the contraction.
+# The wall's inertia plays no part (the load changes over 0.2 s, the wall rings at ~1 kHz): masses
+# are scaled (`mass_scaling`, README) so that every element's limit at E = 1 MPa, the modulus the
+# closing folds reach, is 20 us. On the quick time-window scene that adds 341% of the mass, takes
+# 6.4x fewer steps and changes neither the peak (30.96 mmHg) nor the pulse (2.39 s) nor the lumen
+# (0.139) in their printed digits; the contact penalty does not depend on it.
 scene: ch5_time_window
 time: {end: 6.5 s, solid_dt: auto}
 output:
@@ -50,3 +55,4 @@ solid:
     - contraction: {name: A, model: time_window, pressure: 9.6 kPa, window: 2.3 s,
                     speed: 3.5 cm/s, start: 0 cm}
     - contact: {modulus: 100 kPa, damping: 0.2}
+  solve: {mode: dynamic, mass_scaling: {dt: 20 us, modulus: 1 MPa}}

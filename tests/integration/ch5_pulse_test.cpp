@@ -1,7 +1,8 @@
 // Issue 3, acceptance 1, 3, 4 and 6 on the quick chapter-5 scenes (configs/ch5_*_quick.yaml): one
-// whole pulse past the probe in the middle of a 6 cm segment. Each run takes 5-9 minutes on 2
-// cores, so all of them are `long` (./run test --long); the default suite runs the first 0.25 s
-// of each scene (ch5_scenes_test.cpp).
+// whole pulse past the probe in the middle of a 6 cm segment. Each run takes 2-10 minutes on 2
+// cores (the time window's scenes scale their masses; the constant window's do not), so all of
+// them are `long` (./run test --long); the default suite runs the first 0.25 s of each scene
+// (ch5_scenes_test.cpp).
 //
 // Bounds, and why:
 // - the smoothed peak contact pressure lies in the clinical 20-40 mmHg (Kiil's urometrogram, the
@@ -14,8 +15,11 @@
 //   use the midpoint velocity), and the centres stay within 0.05 cm (acceptance 2; 0.012 cm);
 // - the drug and overload cases run through at the scene's damping, and the smallest lumen area
 //   falls monotonically with the load (acceptance 4).
+// - Mesh 3 and Mesh 4 under the same contraction pressure give peaks within 10% (acceptance 6;
+//   measured 36.15 and 33.35 mmHg, +8.4%; Mesh 5 30.96: the node-level contact pressure still
+//   sharpens with the section's resolution).
 // DISABLED_ (open in issue 3; README "Open"): the lumen closing at the probe (below 6% of the open
-// area; measured 0.139), and Mesh 3 against Mesh 4 within 10% (acceptance 6; not yet run).
+// area; measured 0.139 on Mesh 5, 0.143 on Mesh 4, 0.140 on Mesh 3).
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -123,7 +127,7 @@ TEST(LongCh5Pulse, FinestMeshSegmentRunsStably) {
 }
 
 // Acceptance 6: the same contraction pressure on the Mesh 3 and Mesh 4 sections.
-TEST(LongCh5Pulse, DISABLED_Mesh3AndMesh4PeaksAgree) {
+TEST(LongCh5Pulse, Mesh3AndMesh4PeaksAgree) {
   const SolidRun m4 = run_solid(kTimeWindow, {"solid.mesh.resolution=mesh4"}, "long_ch5_mesh4");
   const SolidRun m3 = run_solid(kTimeWindow, {"solid.mesh.resolution=mesh3"}, "long_ch5_mesh3");
   ASSERT_EQ(m4.status, 0) << m4.log;
