@@ -27,3 +27,16 @@ endforeach()
 
 add_test(NAME clang_format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_format.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(clang_format PROPERTIES LABELS unit)
+
+# The fluid's MPI tests: one binary with its own main (MPI and hypre start-up), run on 1-4 ranks
+# (Open MPI: --oversubscribe beyond the 2 cores, --allow-run-as-root for CI's root).
+file(GLOB UROSIM_FLUID_MPI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fluid_mpi/*.cpp)
+add_executable(urosim_fluid_mpi_tests ${UROSIM_FLUID_MPI_TESTS})
+target_include_directories(urosim_fluid_mpi_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(urosim_fluid_mpi_tests PRIVATE urosim_fluid_lib GTest::gtest)
+foreach(np 1 2 3 4)
+  add_test(NAME fluid_mpi_np${np}
+           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} --oversubscribe
+                   --allow-run-as-root $<TARGET_FILE:urosim_fluid_mpi_tests>)
+  set_tests_properties(fluid_mpi_np${np} PROPERTIES LABELS unit TIMEOUT 120)
+endforeach()

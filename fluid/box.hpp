@@ -1,0 +1,31 @@
+#pragma once
+/// An index box of cells, half-open: lo <= (i, j, k) < hi (AMReX's Box, without the centring).
+#include <array>
+
+namespace urosim::fluid {
+
+struct Box {
+  std::array<int, 3> lo{0, 0, 0}, hi{0, 0, 0};
+
+  int size(int d) const { return hi[d] - lo[d]; }
+  long num_cells() const { return static_cast<long>(size(0)) * size(1) * size(2); }
+  bool empty() const { return size(0) <= 0 || size(1) <= 0 || size(2) <= 0; }
+  /// The box grown by g cells on every side.
+  Box grown(int g) const {
+    return {{lo[0] - g, lo[1] - g, lo[2] - g}, {hi[0] + g, hi[1] + g, hi[2] + g}};
+  }
+  bool contains(int i, int j, int k) const {
+    return i >= lo[0] && i < hi[0] && j >= lo[1] && j < hi[1] && k >= lo[2] && k < hi[2];
+  }
+};
+
+/// Calls f(i, j, k) for every cell of b, x fastest (the storage order of CellField and hypre).
+template <typename F>
+void for_each_cell(const Box& b, F&& f) {
+  for (int k = b.lo[2]; k < b.hi[2]; ++k)
+    for (int j = b.lo[1]; j < b.hi[1]; ++j)
+      for (int i = b.lo[0]; i < b.hi[0]; ++i)
+        f(i, j, k);
+}
+
+}  // namespace urosim::fluid

@@ -1,0 +1,130 @@
+// The Struct PFMG-CG pressure solve (fluid/pressure_solver.hpp) against exact discrete solutions:
+// on cell centres, sin and cos modes are eigenfunctions of the 7-point Laplacian with the
+// boundary's ghost rule (periodic: sin(2 pi m x / L), lambda = -(4 / h^2) sin^2(pi m h / L);
+// Neumann, ghost = inside: cos(pi m x / L); Dirichlet, ghost = -inside: sin(pi m x / L); both
+// lambda = -(4 / h^2) sin^2(pi m h / (2 L))). With rhs = (lambda_x + lambda_y + lambda_z) u the
+// discrete solution is u itself, so the error is the solver's alone: at a tolerance of 1e-12 it
+// must be below 1e-9 of max |u| on any number of ranks (which is decomposition invariance).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "fluid/pressure_solver.hpp"
+
+namespace urosim::fluid {
+namespace {
+
+enum class Mode { kPeriodic, kNeumann, kDirichlet };
+
+struct Axis {
+  int cells;
+  double length;
+  Mode mode;
+  int m;  // wave number
+  double h() const { return length / cells; }
+  double value(int i) const {
+    const double x = (i + 0.5) * h();
+    switch (mode) {
+      case Mode::kPeriodic:
+        return std::sin(2 * M_PI * m * x / length);
+      case Mode::kNeumann:
+        return std::cos(M_PI * m * x / length);
+      case Mode::kDirichlet:
+        return std::sin(M_PI * m * x / length);
+    }
+    return 0;
+  }
+  double lambda() const {
+    const double s = mode == Mode::kPeriodic ? std::sin(M_PI * m * h() / length)
+                                             : std::sin(M_PI * m * h() / (2 * length));
+    return -4.0 / (h() * h()) * s * s;
+  }
+  PressureFace face() const {
+    return mode == Mode::kDirichlet ? PressureFace::kDirichlet : PressureFace::kNeumann;
+  }
+};
+
+struct Outcome {
+  double max_error = 0;
+  PressureSolver::Result result;
+  bool singular = false;
+};
+
+Outcome solve_mode(const std::array<Axis, 3>& ax) {
+  const Decomposition dec(MPI_COMM_WORLD, {ax[0].cells, ax[1].cells, ax[2].cells},
+                          {ax[0].mode == Mode::kPeriodic, ax[1].mode == Mode::kPeriodic,
+                           ax[2].mode == Mode::kPeriodic});
+  PressureSolver solver(
+      dec, {ax[0].h(), ax[1].h(), ax[2].h()},
+      {ax[0].face(), ax[0].face(), ax[1].face(), ax[1].face(), ax[2].face(), ax[2].face()},
+      {.tolerance = 1e-12, .max_iterations = 500});
+  const double lambda = ax[0].lambda() + ax[1].lambda() + ax[2].lambda();
+  CellField rhs(dec.local(), 1), p(dec.local(), 1);
+  auto u = [&](int i, int j, int k) { return ax[0].value(i) * ax[1].value(j) * ax[2].value(k); };
+  for_each_cell(dec.local(), [&](int i, int j, int k) { rhs(i, j, k) = lambda * u(i, j, k); });
+  Outcome o;
+  o.result = solver.solve(rhs, p);
+  o.singular = solver.singular();
+  double err = 0;
+  for_each_cell(dec.local(), [&](int i, int j, int k) {
+    err = std::max(err, std::abs(p(i, j, k) - u(i, j, k)));
+  });
+  MPI_Allreduce(&err, &o.max_error, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  return o;
+}
+
+TEST(PressureSolver, PeriodicBoxExactDiscreteSolution) {
+  const Outcome o =
+      solve_mode({Axis{16, 1.0, Mode::kPeriodic, 1}, Axis{16, 2.0, Mode::kPeriodic, 2},
+                  Axis{8, 0.5, Mode::kPeriodic, 1}});
+  EXPECT_TRUE(o.singular);
+  EXPECT_LT(o.max_error, 1e-9);
+  EXPECT_LT(o.result.relative_residual, 1e-12);
+  EXPECT_LT(o.result.iterations, 50);
+}
+
+TEST(PressureSolver, AllNeumannSingularCaseIsHandled) {
+  // Uneven cell counts and spacings: PFMG coarsens what it can, CG does the rest.
+  const Outcome o = solve_mode({Axis{12, 1.0, Mode::kNeumann, 1}, Axis{10, 0.5, Mode::kNeumann, 2},
+                                Axis{9, 3.0, Mode::kNeumann, 1}});
+  EXPECT_TRUE(o.singular);
+  EXPECT_LT(o.max_error, 1e-9);
+  EXPECT_LT(o.result.iterations, 100);
+}
+
+TEST(PressureSolver, DirichletOutletCase) {
+  // Pressure faces in z (inlet and outlet), walls in x, periodic in y.
+  const Outcome o = solve_mode({Axis{10, 1.0, Mode::kNeumann, 1}, Axis{8, 1.0, Mode::kPeriodic, 1},
+                                Axis{14, 2.0, Mode::kDirichlet, 3}});
+  EXPECT_FALSE(o.singular);
+  EXPECT_LT(o.max_error, 1e-9);
+  EXPECT_LT(o.result.iterations, 100);
+}
+
+// A warm start from the solution itself needs no iteration to speak of.
+TEST(PressureSolver, WarmStartFromTheSolution) {
+  const std::array<Axis, 3> ax{Axis{12, 1.0, Mode::kNeumann, 1}, Axis{12, 1.0, Mode::kNeumann, 1},
+                               Axis{12, 1.0, Mode::kDirichlet, 1}};
+  const Decomposition dec(MPI_COMM_WORLD, {12, 12, 12}, {false, false, false});
+  PressureSolver solver(
+      dec, {ax[0].h(), ax[1].h(), ax[2].h()},
+      {ax[0].face(), ax[0].face(), ax[1].face(), ax[1].face(), ax[2].face(), ax[2].face()},
+      {.tolerance = 1e-8, .max_iterations = 100});
+  const double lambda = ax[0].lambda() + ax[1].lambda() + ax[2].lambda();
+  CellField rhs(dec.local(), 0), p(dec.local(), 0);
+  for_each_cell(dec.local(), [&](int i, int j, int k) {
+    p(i, j, k) = ax[0].value(i) * ax[1].value(j) * ax[2].value(k);
+    rhs(i, j, k) = lambda * p(i, j, k);
+  });
+  const auto cold_start = [&] {
+    CellField zero(dec.local(), 0);
+    return solver.solve(rhs, zero).iterations;
+  }();
+  const auto warm = solver.solve(rhs, p);
+  EXPECT_LE(warm.iterations, 1);
+  EXPECT_GT(cold_start, warm.iterations);
+}
+
+}  // namespace
+}  // namespace urosim::fluid
