@@ -64,15 +64,12 @@ class SolidModel {
                              double rho = 0.0) const;
   /// The limit of element e at shear modulus G, with its own altitude and density.
   double element_time_step(int e, double mass_damping, double shear_modulus) const {
-    return stable_time_step_of(
-        altitude_[e], mass_damping, shear_modulus,
-        density_factor_.empty() ? 0.0 : material_.density * density_factor_[e]);
+    return stable_time_step_of(altitude_[e], mass_damping, shear_modulus, mass_density(e));
   }
 
-  /// 2 / element_time_step(e, 0, G), in closed form for the step control's loop over every
-  /// element each step: omega^2 = M s_e (M the P-wave modulus, s_e = 4 / (rho_e h_e^2)) and
-  /// xi = mu omega / M give 2 / dt = omega (sqrt(1 + xi^2) + xi) = sqrt(s_e (M + mu^2 s_e)) + mu
-  /// s_e.
+  /// 2 / element_time_step(e, 0, G) in closed form, for the step control's loop over every
+  /// element each step. With s = 4 / (rho_e h_e^2) and M the P-wave modulus, omega^2 = M s and
+  /// xi = mu omega / M, so 2 / dt = omega (sqrt(1 + xi^2) + xi) = sqrt(s (M + mu^2 s)) + mu s.
   double element_rate(int e, double shear_modulus) const {
     const double s = wave_factor_[e], mu = material_.damping;
     return std::sqrt(s * (p_wave_per_g_ * shear_modulus + mu * mu * s)) + mu * s;
