@@ -21,17 +21,17 @@ Box slab(const CellField& f, int d, int side, bool ghost) {
   return b;
 }
 
-void pack(const CellField& f, const Box& b, std::vector<double>& buf) {
-  buf.clear();
-  for_each_cell(b, [&](int i, int j, int k) { buf.push_back(f(i, j, k)); });
-}
-
 void unpack(CellField& f, const Box& b, const std::vector<double>& buf) {
   std::size_t n = 0;
   for_each_cell(b, [&](int i, int j, int k) { f(i, j, k) = buf[n++]; });
 }
 
 }  // namespace
+
+void pack(const CellField& f, const Box& b, std::vector<double>& buf) {
+  buf.clear();
+  for_each_cell(b, [&](int i, int j, int k) { buf.push_back(f(i, j, k)); });
+}
 
 void exchange_ghosts(CellField& field, const Decomposition& dec) {
   if (field.ghosts() == 0) return;

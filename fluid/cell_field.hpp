@@ -36,6 +36,9 @@ class CellField {
   std::vector<double> data_;
 };
 
+/// Copies the cells of b (inside f's grown box) into buf, x fastest (hypre's box order too).
+void pack(const CellField& f, const Box& b, std::vector<double>& buf);
+
 /// Fills the ghost layers that lie inside the grid (or across a periodic face) from the ranks
 /// that own those cells. Directions go x, y, z, each slab spanning the grown box in the other two,
 /// so edges and corners arrive too. Ghosts beyond a non-periodic face are left to the boundary

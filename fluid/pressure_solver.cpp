@@ -21,14 +21,6 @@ void extents(const Box& b, std::array<HYPRE_Int, 3>& lo, std::array<HYPRE_Int, 3
   }
 }
 
-// Copies the interior of f into buf in hypre's box order (x fastest).
-void gather(const CellField& f, std::vector<double>& buf) {
-  const Box& b = f.box();
-  buf.clear();
-  buf.reserve(static_cast<std::size_t>(b.num_cells()));
-  for_each_cell(b, [&](int i, int j, int k) { buf.push_back(f(i, j, k)); });
-}
-
 double global_sum(double local, MPI_Comm comm) {
   double s = 0;
   MPI_Allreduce(&local, &s, 1, MPI_DOUBLE, MPI_SUM, comm);
@@ -139,7 +131,7 @@ PressureSolver::Result PressureSolver::solve(const CellField& rhs, CellField& p)
   const double cells = static_cast<double>(dec_.cells()[0]) * dec_.cells()[1] * dec_.cells()[2];
 
   std::vector<double> b, x;
-  gather(rhs, b);
+  pack(rhs, rhs.box(), b);
   double local = 0;
   for (double& v : b) {
     v = -v;  // the system is -Lap_h p = -rhs
@@ -150,7 +142,7 @@ PressureSolver::Result PressureSolver::solve(const CellField& rhs, CellField& p)
     for (double& v : b)
       v -= mean;
   }
-  gather(p, x);
+  pack(p, p.box(), x);
   HYPRE_StructVectorSetBoxValues(b_, lo.data(), hi.data(), b.data());
   HYPRE_StructVectorSetBoxValues(x_, lo.data(), hi.data(), x.data());
   HYPRE_StructVectorAssemble(b_);
