@@ -1,6 +1,6 @@
-// The Struct PFMG-CG pressure solve (fluid/pressure_solver.hpp) against exact discrete solutions:
-// on cell centres, sin and cos modes are eigenfunctions of the 7-point Laplacian with the
-// boundary's ghost rule (periodic: sin(2 pi m x / L), lambda = -(4 / h^2) sin^2(pi m h / L);
+// The hypre solves of the pressure equation (fluid/linear_solver.hpp) against exact discrete
+// solutions: on cell centres, sin and cos modes are eigenfunctions of the 7-point Laplacian with
+// the boundary's ghost rule (periodic: sin(2 pi m x / L), lambda = -(4 / h^2) sin^2(pi m h / L);
 // Neumann, ghost = inside: cos(pi m x / L); Dirichlet, ghost = -inside: sin(pi m x / L); both
 // lambda = -(4 / h^2) sin^2(pi m h / (2 L))). With rhs = (lambda_x + lambda_y + lambda_z) u the
 // discrete solution is u itself, so the error is the solver's alone: at a tolerance of 1e-12 it
@@ -10,7 +10,7 @@
 #include <cmath>
 #include <functional>
 
-#include "fluid/pressure_solver.hpp"
+#include "fluid/linear_solver.hpp"
 
 namespace urosim::fluid {
 namespace {
@@ -40,32 +40,49 @@ struct Axis {
                                              : std::sin(M_PI * m * h() / (2 * length));
     return -4.0 / (h() * h()) * s * s;
   }
-  PressureFace face() const {
-    return mode == Mode::kDirichlet ? PressureFace::kDirichlet : PressureFace::kNeumann;
+  GhostRule rule() const {
+    return mode == Mode::kDirichlet ? GhostRule::kDirichlet : GhostRule::kNeumann;
   }
 };
 
 struct Outcome {
   double max_error = 0;
-  PressureSolver::Result result;
+  SolveResult result;
   bool singular = false;
 };
 
-Outcome solve_mode(const std::array<Axis, 3>& ax) {
+// Whether the IJ back end answers (it is built alongside the Struct one).
+bool boomeramg_built() {
+  try {
+    const Decomposition dec(MPI_COMM_WORLD, {4, 4, 4}, {true, true, true}, {0, 0, 0}, 1);
+    StencilProblem p;
+    p.extent = {{0, 0, 0}, {4, 4, 4}};
+    p.shift = 1;
+    p.ghost = [](int, int, int, int) { return GhostRule::kNeumann; };
+    make_linear_solver(SolverMethod::kBoomerAmgPcg, dec, dec.local(), p);
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+Outcome solve_mode(const std::array<Axis, 3>& ax, SolverMethod method = SolverMethod::kPfmgPcg) {
   const Decomposition dec(MPI_COMM_WORLD, {ax[0].cells, ax[1].cells, ax[2].cells},
                           {ax[0].mode == Mode::kPeriodic, ax[1].mode == Mode::kPeriodic,
                            ax[2].mode == Mode::kPeriodic});
-  PressureSolver solver(
-      dec, {ax[0].h(), ax[1].h(), ax[2].h()},
-      {ax[0].face(), ax[0].face(), ax[1].face(), ax[1].face(), ax[2].face(), ax[2].face()},
-      {.tolerance = 1e-12, .max_iterations = 500});
+  StencilProblem problem;
+  problem.extent = {{0, 0, 0}, {ax[0].cells, ax[1].cells, ax[2].cells}};
+  problem.spacing = {ax[0].h(), ax[1].h(), ax[2].h()};
+  problem.ghost = [ax](int f, int, int, int) { return ax[f / 2].rule(); };
+  auto solver = make_linear_solver(method, dec, dec.local(), problem,
+                                   {.tolerance = 1e-12, .max_iterations = 500});
   const double lambda = ax[0].lambda() + ax[1].lambda() + ax[2].lambda();
   CellField rhs(dec.local(), 1), p(dec.local(), 1);
   auto u = [&](int i, int j, int k) { return ax[0].value(i) * ax[1].value(j) * ax[2].value(k); };
-  for_each_cell(dec.local(), [&](int i, int j, int k) { rhs(i, j, k) = lambda * u(i, j, k); });
+  for_each_cell(dec.local(), [&](int i, int j, int k) { rhs(i, j, k) = -lambda * u(i, j, k); });
   Outcome o;
-  o.result = solver.solve(rhs, p);
-  o.singular = solver.singular();
+  o.result = solver->solve(rhs, p);
+  o.singular = solver->singular();
   double err = 0;
   for_each_cell(dec.local(), [&](int i, int j, int k) {
     err = std::max(err, std::abs(p(i, j, k) - u(i, j, k)));
@@ -107,23 +124,65 @@ TEST(PressureSolver, WarmStartFromTheSolution) {
   const std::array<Axis, 3> ax{Axis{12, 1.0, Mode::kNeumann, 1}, Axis{12, 1.0, Mode::kNeumann, 1},
                                Axis{12, 1.0, Mode::kDirichlet, 1}};
   const Decomposition dec(MPI_COMM_WORLD, {12, 12, 12}, {false, false, false});
-  PressureSolver solver(
-      dec, {ax[0].h(), ax[1].h(), ax[2].h()},
-      {ax[0].face(), ax[0].face(), ax[1].face(), ax[1].face(), ax[2].face(), ax[2].face()},
-      {.tolerance = 1e-8, .max_iterations = 100});
+  StencilProblem problem;
+  problem.extent = {{0, 0, 0}, {12, 12, 12}};
+  problem.spacing = {ax[0].h(), ax[1].h(), ax[2].h()};
+  problem.ghost = [ax](int f, int, int, int) { return ax[f / 2].rule(); };
+  auto solver = make_linear_solver(SolverMethod::kPfmgPcg, dec, dec.local(), problem,
+                                   {.tolerance = 1e-8, .max_iterations = 100});
   const double lambda = ax[0].lambda() + ax[1].lambda() + ax[2].lambda();
   CellField rhs(dec.local(), 0), p(dec.local(), 0);
   for_each_cell(dec.local(), [&](int i, int j, int k) {
     p(i, j, k) = ax[0].value(i) * ax[1].value(j) * ax[2].value(k);
-    rhs(i, j, k) = lambda * p(i, j, k);
+    rhs(i, j, k) = -lambda * p(i, j, k);
   });
   const auto cold_start = [&] {
     CellField zero(dec.local(), 0);
-    return solver.solve(rhs, zero).iterations;
+    return solver->solve(rhs, zero).iterations;
   }();
-  const auto warm = solver.solve(rhs, p);
+  const auto warm = solver->solve(rhs, p);
   EXPECT_LE(warm.iterations, 1);
   EXPECT_GT(cold_start, warm.iterations);
+}
+
+// The Crank-Nicolson viscous system of one velocity component: a shift alpha, and the faces on
+// the walls held fixed. On the nodes 0..N of x with 0 and N fixed at zero, sin(pi m i / N) is an
+// eigenfunction of the rows between, lambda = -(4 / h^2) sin^2(pi m / (2 N)); so
+// (alpha - Lap_h) u = (alpha - lambda_sum) u has u for its exact discrete solution.
+TEST(PressureSolver, ShiftedSystemWithFixedRows) {
+  const int n = 12;
+  const double h = 1.0 / n, alpha = 50.0;
+  const Axis y{10, 1.0, Mode::kNeumann, 1}, z{8, 1.0, Mode::kPeriodic, 1};
+  const Box extent{{0, 0, 0}, {n + 1, y.cells, z.cells}};
+  const Decomposition dec(MPI_COMM_WORLD, {n, y.cells, z.cells}, {false, false, true});
+  Box local = dec.local();
+  if (dec.at_upper(0)) local.hi[0] += 1;  // the upper rank also holds the last node
+  StencilProblem problem;
+  problem.extent = extent;
+  problem.spacing = {h, y.h(), z.h()};
+  problem.shift = alpha;
+  problem.ghost = [](int, int, int, int) { return GhostRule::kNeumann; };
+  problem.fixed = [n](int i, int, int) { return i == 0 || i == n; };
+  for (auto method : {SolverMethod::kPfmgPcg, SolverMethod::kBoomerAmgPcg}) {
+    if (method == SolverMethod::kBoomerAmgPcg && !boomeramg_built()) continue;
+    auto solver = make_linear_solver(method, dec, local, problem,
+                                     {.tolerance = 1e-12, .max_iterations = 300});
+    EXPECT_FALSE(solver->singular());
+    const double sx = std::sin(M_PI / (2.0 * n));
+    const double lambda = -4.0 / (h * h) * sx * sx + y.lambda() + z.lambda();
+    auto u = [&](int i, int j, int k) { return std::sin(M_PI * i / n) * y.value(j) * z.value(k); };
+    CellField b(local, 1), x(local, 1);
+    for_each_cell(local, [&](int i, int j, int k) {
+      b(i, j, k) = (i == 0 || i == n) ? 0.0 : (alpha - lambda) * u(i, j, k);
+    });
+    solver->solve(b, x);
+    double err = 0, all = 0;
+    for_each_cell(local, [&](int i, int j, int k) {
+      err = std::max(err, std::abs(x(i, j, k) - u(i, j, k)));
+    });
+    MPI_Allreduce(&err, &all, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    EXPECT_LT(all, 1e-9);
+  }
 }
 
 }  // namespace

@@ -1,0 +1,54 @@
+#pragma once
+/// hypre's solvers for the fluid's systems (issue 4: no Krylov or multigrid code of our own),
+/// behind one small interface so the scene chooses: PFMG-preconditioned CG through the Struct
+/// interface, or BoomerAMG-preconditioned CG through IJ/ParCSR.
+///
+/// A singular system (constants in the null space: the all-Neumann pressure) is made
+/// consistent by removing b's mean before the solve and made unique by removing x's mean after.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fluid/cell_field.hpp"
+#include "fluid/decomposition.hpp"
+#include "fluid/stencil_problem.hpp"
+
+namespace urosim::fluid {
+
+struct SolverOptions {
+  double tolerance = 1e-10;  ///< relative residual (2-norm) at which CG stops
+  int max_iterations = 200;
+};
+
+struct SolveResult {
+  int iterations = 0;
+  double relative_residual = 0;
+};
+
+class LinearSolver {
+ public:
+  virtual ~LinearSolver() = default;
+  /// Solves (alpha - Lap_h) x = b on this rank's box (interior rows; ghosts untouched),
+  /// starting from x as given (a warm start). Collective.
+  virtual SolveResult solve(const CellField& b, CellField& x) = 0;
+  virtual bool singular() const = 0;
+};
+
+enum class SolverMethod { kPfmgPcg, kBoomerAmgPcg };
+
+/// The names the scene uses (fluid.pressure_solver.method): pfmg_pcg, boomeramg_pcg.
+SolverMethod solver_method(const std::string& name);
+const std::vector<std::string>& solver_method_names();
+
+/// `local`: this rank's rows (a sub-box of problem.extent); the decomposition gives the
+/// communicator and the periodic directions.
+/// @throws InputError naming fluid.pressure_solver.* for a tolerance outside (0, 1) or a
+/// non-positive iteration cap.
+std::unique_ptr<LinearSolver> make_linear_solver(SolverMethod method, const Decomposition& dec,
+                                                 const Box& local, StencilProblem problem,
+                                                 SolverOptions options = {});
+
+/// Removes the global mean of v (the values of this rank's rows; `rows` counts all ranks').
+void remove_mean(std::vector<double>& v, double rows, MPI_Comm comm);
+
+}  // namespace urosim::fluid
