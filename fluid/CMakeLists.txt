@@ -1,6 +1,8 @@
-# The fluid library (issue 4, in progress): the grid's decomposition over MPI ranks, cell fields
-# with ghost layers, and the hypre pressure solver. The fluid executable arrives with the step.
+# The fluid: the staggered-grid Navier-Stokes step over MPI ranks with hypre's solvers (a library
+# the tests link) and the executable.
 file(GLOB_RECURSE UROSIM_FLUID_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER UROSIM_FLUID_SOURCES EXCLUDE REGEX ".*/fluid/main\\.cpp$")
 add_library(urosim_fluid_lib STATIC ${UROSIM_FLUID_SOURCES})
 target_link_libraries(urosim_fluid_lib PUBLIC urosim_common urosim::hypre)
+add_executable(fluid main.cpp)
+target_link_libraries(fluid PRIVATE urosim_fluid_lib)

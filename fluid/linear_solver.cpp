@@ -1,6 +1,7 @@
 #include "fluid/linear_solver.hpp"
 
 #include "common/error.hpp"
+#include "fluid/boomeramg_pcg_solver.hpp"
 #include "fluid/struct_pcg_solver.hpp"
 
 namespace urosim::fluid {
@@ -28,9 +29,9 @@ std::unique_ptr<LinearSolver> make_linear_solver(SolverMethod method, const Deco
     case SolverMethod::kPfmgPcg:
       return std::make_unique<StructPcgSolver>(dec, local, std::move(problem), options);
     case SolverMethod::kBoomerAmgPcg:
-      break;
+      return std::make_unique<BoomerAmgPcgSolver>(dec, local, std::move(problem), options);
   }
-  throw InputError("fluid.pressure_solver.method: boomeramg_pcg is not built yet; use pfmg_pcg");
+  throw InputError("fluid.pressure_solver.method: unknown; accepted: pfmg_pcg, boomeramg_pcg");
 }
 
 void remove_mean(std::vector<double>& v, double rows, MPI_Comm comm) {

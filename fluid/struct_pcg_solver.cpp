@@ -72,7 +72,12 @@ StructPcgSolver::StructPcgSolver(const Decomposition& dec, const Box& local, Ste
   HYPRE_StructPFMGSetMaxIter(pfmg_, 1);
   HYPRE_StructPFMGSetTol(pfmg_, 0.0);
   HYPRE_StructPFMGSetZeroGuess(pfmg_);
-  HYPRE_StructPFMGSetRelaxType(pfmg_, 2);  // symmetric red-black Gauss-Seidel: keeps CG's SPD
+  // Symmetric red-black Gauss-Seidel keeps CG's preconditioner symmetric, but not once
+  // coarsening leaves a periodic direction of odd length (down to 1 cell, its own neighbour):
+  // there the colouring breaks and CG stalls (tests: WallsAndAThinPeriodicDirection). Weighted
+  // Jacobi is symmetric on any grid.
+  const bool any_periodic = dec.periodic()[0] || dec.periodic()[1] || dec.periodic()[2];
+  HYPRE_StructPFMGSetRelaxType(pfmg_, any_periodic ? 1 : 2);
   HYPRE_StructPFMGSetNumPreRelax(pfmg_, 1);
   HYPRE_StructPFMGSetNumPostRelax(pfmg_, 1);
   HYPRE_StructPCGSetPrecond(pcg_, HYPRE_StructPFMGSolve, HYPRE_StructPFMGSetup, pfmg_);

@@ -15,6 +15,7 @@
 #include <iostream>
 #include <limits>
 
+#include "common/cli.hpp"
 #include "common/error.hpp"
 #include "common/field_writer.hpp"
 #include "common/log.hpp"
@@ -33,41 +34,7 @@ using namespace urosim::solid;
 
 namespace {
 
-struct Args {
-  fs::path scene;
-  std::optional<fs::path> out;
-  std::vector<std::string> overrides;
-};
-
-Args parse_args(int argc, char** argv) {
-  Args a;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if ((arg == "--out" || arg == "--set") && i + 1 < argc) {
-      if (arg == "--out")
-        a.out = argv[++i];
-      else
-        a.overrides.emplace_back(argv[++i]);
-    } else if (arg.rfind("--set=", 0) == 0) {
-      a.overrides.push_back(arg.substr(6));
-    } else if (arg.rfind("--", 0) != 0 && a.scene.empty()) {
-      a.scene = arg;
-    } else {
-      throw InputError(cat("solid: unknown argument '", arg,
-                           "'; usage: solid SCENE.yaml [--out DIR] [--set key.path=value]..."));
-    }
-  }
-  UROSIM_CHECK(!a.scene.empty(), "solid: no scene given; usage: solid SCENE.yaml [--out DIR] ...");
-  return a;
-}
-
-/// The out dir: --out, else output.dir, else out/<scene file stem>.
-fs::path out_dir(const Args& args, const Scene* scene) {
-  if (args.out) return *args.out;
-  if (scene && scene->root().raw()["output"] && scene->root().raw()["output"]["dir"])
-    return scene->root().raw()["output"]["dir"].as<std::string>();
-  return fs::path("out") / args.scene.stem();
-}
+using Args = CommandLine;
 
 std::vector<std::unique_ptr<SolidEffect>> make_effects(const Node& solid, const SolidModel& model) {
   std::vector<std::unique_ptr<SolidEffect>> effects;
@@ -314,7 +281,7 @@ int main(int argc, char** argv) {
   int status = 0;
   Args args;
   try {
-    args = parse_args(argc, argv);
+    args = parse_command_line("solid", argc, argv);
     out = out_dir(args, nullptr);
     status = run(args, summary, out);
     summary.set_ok();

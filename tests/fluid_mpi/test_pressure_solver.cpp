@@ -187,3 +187,21 @@ TEST(PressureSolver, ShiftedSystemWithFixedRows) {
 
 }  // namespace
 }  // namespace urosim::fluid
+
+namespace urosim::fluid {
+namespace {
+
+// The cavity's system: walls in x and y, a thin periodic z (all-Neumann, singular).
+TEST(PressureSolver, WallsAndAThinPeriodicDirection) {
+  for (int nz : {2, 4}) {
+    const Outcome o =
+        solve_mode({Axis{32, 1.0, Mode::kNeumann, 1}, Axis{32, 1.0, Mode::kNeumann, 2},
+                    Axis{nz, 0.1, Mode::kPeriodic, 1}});
+    EXPECT_TRUE(o.singular);
+    EXPECT_LT(o.max_error, 1e-9) << nz;
+    EXPECT_LT(o.result.iterations, 100) << nz;
+  }
+}
+
+}  // namespace
+}  // namespace urosim::fluid

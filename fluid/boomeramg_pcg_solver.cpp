@@ -1,0 +1,256 @@
+#include "fluid/boomeramg_pcg_solver.hpp"
+
+#include <array>
+#include <limits>
+
+// hypre 2.26 has no public axpy on a ParVector; its own drivers use this header too.
+#include <_hypre_parcsr_mv.h>
+#include "common/error.hpp"
+
+namespace urosim::fluid {
+
+namespace {
+
+// The global row of any cell. IJ wants each rank's rows contiguous, so rank r's box is numbered
+// after ranks 0..r-1's (x fastest within it); a neighbour's row needs the box that holds it, and
+// only a gather tells a rank the others' boxes (`local` need not be the decomposition's box).
+class RowNumbering {
+ public:
+  RowNumbering(const Box& local, MPI_Comm comm) {
+    int size = 0;
+    MPI_Comm_size(comm, &size);
+    const std::array<int, 6> mine{local.lo[0], local.lo[1], local.lo[2],
+                                  local.hi[0], local.hi[1], local.hi[2]};
+    std::vector<int> all(6 * static_cast<std::size_t>(size));
+    MPI_Allgather(mine.data(), 6, MPI_INT, all.data(), 6, MPI_INT, comm);
+    boxes_.resize(size);
+    offsets_.assign(size + 1, 0);
+    for (int r = 0; r < size; ++r) {
+      for (int d = 0; d < 3; ++d) {
+        boxes_[r].lo[d] = all[6 * r + d];
+        boxes_[r].hi[d] = all[6 * r + 3 + d];
+      }
+      offsets_[r + 1] = offsets_[r] + (boxes_[r].empty() ? 0 : boxes_[r].num_cells());
+    }
+  }
+
+  const std::vector<Box>& boxes() const { return boxes_; }
+  long first(int rank) const { return offsets_[rank]; }
+  long total() const { return offsets_.back(); }
+
+  /// The row of cell (i, j, k); the boxes must tile the extent.
+  HYPRE_BigInt row(int i, int j, int k) {
+    // Most lookups are neighbours in the box of the previous one: try it before searching.
+    if (!boxes_[hint_].contains(i, j, k)) {
+      std::size_t r = 0;
+      while (r < boxes_.size() && !boxes_[r].contains(i, j, k))
+        ++r;
+      UROSIM_CHECK(r < boxes_.size(), "fluid linear solver: cell (", i, ", ", j, ", ", k,
+                   ") is in no rank's box; the boxes must tile the extent");
+      hint_ = r;
+    }
+    const Box& b = boxes_[hint_];
+    const long in_box =
+        (static_cast<long>(k - b.lo[2]) * b.size(1) + (j - b.lo[1])) * b.size(0) + (i - b.lo[0]);
+    return static_cast<HYPRE_BigInt>(offsets_[hint_] + in_box);
+  }
+
+ private:
+  std::vector<Box> boxes_;
+  std::vector<long> offsets_;
+  std::size_t hint_ = 0;
+};
+
+// The neighbour of (i, j, k) on side `side` of direction d, wrapped across a periodic face
+// (stencil_row has already zeroed the couplings beyond a non-periodic one).
+std::array<int, 3> neighbour(const Box& extent, int d, int side, int i, int j, int k) {
+  std::array<int, 3> n{i, j, k};
+  n[d] += side == 0 ? -1 : 1;
+  if (n[d] < extent.lo[d]) n[d] = extent.hi[d] - 1;
+  if (n[d] >= extent.hi[d]) n[d] = extent.lo[d];
+  return n;
+}
+
+}  // namespace
+
+BoomerAmgPcgSolver::BoomerAmgPcgSolver(const Decomposition& dec, const Box& local,
+                                       StencilProblem problem, SolverOptions options)
+    : comm_(dec.comm()), local_(local) {
+  rows_ = static_cast<double>(problem.extent.num_cells());
+  singular_ = is_singular(problem, dec.periodic(), local, comm_);
+  RowNumbering numbering(local, comm_);
+  // Every rank sees the same gathered boxes, so these checks throw on all ranks or none.
+  for (const Box& b : numbering.boxes())
+    for (int d = 0; d < 3; ++d)
+      UROSIM_CHECK(
+          b.empty() || (b.lo[d] >= problem.extent.lo[d] && b.hi[d] <= problem.extent.hi[d]),
+          "fluid linear solver: a rank's box leaves the extent in direction ", d);
+  UROSIM_CHECK(numbering.total() == problem.extent.num_cells(), "fluid linear solver: the ranks' ",
+               numbering.total(), " rows do not tile the extent's ", problem.extent.num_cells(),
+               " cells");
+  UROSIM_CHECK(numbering.total() <= std::numeric_limits<HYPRE_BigInt>::max(),
+               "fluid linear solver: ", numbering.total(),
+               " rows exceed hypre's 32-bit indices; use pfmg_pcg or a hypre built with "
+               "--enable-bigint");
+
+  int rank = 0;
+  MPI_Comm_rank(comm_, &rank);
+  const HYPRE_BigInt lower = static_cast<HYPRE_BigInt>(numbering.first(rank));
+  const HYPRE_BigInt upper = static_cast<HYPRE_BigInt>(numbering.first(rank + 1)) - 1;
+
+  // The rows as CSR: the diagonal first (hypre's smoothers expect it there), then the nonzero
+  // couplings. Two couplings can reach the same cell (a periodic direction of 1 or 2 cells); they
+  // are summed, as the Struct interface's matvec sums them, since IJ's SetValues would keep one.
+  std::vector<HYPRE_Int> ncols, diag_sizes, offd_sizes;
+  std::vector<HYPRE_BigInt> cols;
+  std::vector<double> values;
+  const std::size_t n = local.empty() ? 0 : static_cast<std::size_t>(local.num_cells());
+  indices_.reserve(n);
+  ncols.reserve(n);
+  cols.reserve(7 * n);
+  values.reserve(7 * n);
+  for_each_cell(local, [&](int i, int j, int k) {
+    const HYPRE_BigInt self = numbering.row(i, j, k);
+    const StencilRow row = stencil_row(problem, dec.periodic(), i, j, k);
+    const std::size_t start = cols.size();
+    cols.push_back(self);
+    values.push_back(row.diagonal);
+    for (int e = 0; e < 6; ++e) {
+      if (row.off[e] == 0) continue;
+      const auto nb = neighbour(problem.extent, e / 2, e % 2, i, j, k);
+      const HYPRE_BigInt c = numbering.row(nb[0], nb[1], nb[2]);
+      std::size_t at = start;
+      while (at < cols.size() && cols[at] != c)
+        ++at;
+      if (at == cols.size()) {
+        cols.push_back(c);
+        values.push_back(0);
+      }
+      values[at] += row.off[e];
+    }
+    indices_.push_back(self);
+    ncols.push_back(static_cast<HYPRE_Int>(cols.size() - start));
+    HYPRE_Int in_diag = 0;
+    for (std::size_t at = start; at < cols.size(); ++at)
+      in_diag += cols[at] >= lower && cols[at] <= upper;
+    diag_sizes.push_back(in_diag);
+    offd_sizes.push_back(ncols.back() - in_diag);
+  });
+
+  HYPRE_IJMatrixCreate(comm_, lower, upper, lower, upper, &a_);
+  HYPRE_IJMatrixSetObjectType(a_, HYPRE_PARCSR);
+  // Exact preallocation: without it hypre grows an auxiliary matrix row by row.
+  HYPRE_IJMatrixSetDiagOffdSizes(a_, diag_sizes.data(), offd_sizes.data());
+  HYPRE_IJMatrixInitialize(a_);
+  HYPRE_IJMatrixSetValues(a_, static_cast<HYPRE_Int>(n), ncols.data(), indices_.data(), cols.data(),
+                          values.data());
+  HYPRE_IJMatrixAssemble(a_);
+  HYPRE_IJMatrixGetObject(a_, reinterpret_cast<void**>(&par_a_));
+
+  // Initialize allocates zeroed storage; the values arrive per solve.
+  for (HYPRE_IJVector* v : {&b_, &x_}) {
+    HYPRE_IJVectorCreate(comm_, lower, upper, v);
+    HYPRE_IJVectorSetObjectType(*v, HYPRE_PARCSR);
+    HYPRE_IJVectorInitialize(*v);
+    HYPRE_IJVectorAssemble(*v);
+  }
+  HYPRE_IJVectorGetObject(b_, reinterpret_cast<void**>(&par_b_));
+  HYPRE_IJVectorGetObject(x_, reinterpret_cast<void**>(&par_x_));
+
+  // One V-cycle from a zero guess per CG iteration. HMIS coarsening with extended+i
+  // interpolation (truncated to 4 entries a row), aggressive coarsening on the finest level: on a
+  // 64^3 Poisson this cut the operator complexity from 4.1 to 1.4 and setup and solve by about
+  // half, for 2-3 more iterations. The smoother is l1-scaled symmetric hybrid Gauss-Seidel (type
+  // 8): symmetric, so the V-cycle is an SPD preconditioner and CG stays valid, and the l1 scaling
+  // keeps it convergent on any number of ranks. R = P^T (the default) keeps the Galerkin
+  // coarse operators symmetric. Strong threshold 0.25: against 0.5 on the 64^3 all-Neumann and
+  // Dirichlet-in-z problems, 1 and 2 ranks, it took as many or fewer iterations (14-15 vs 14-16)
+  // and 10-15% less solve time on 1 rank, the same on 2.
+  HYPRE_BoomerAMGCreate(&amg_);
+  HYPRE_BoomerAMGSetPrintLevel(amg_, 0);
+  HYPRE_BoomerAMGSetCoarsenType(amg_, 10);
+  HYPRE_BoomerAMGSetInterpType(amg_, 6);
+  HYPRE_BoomerAMGSetPMaxElmts(amg_, 4);
+  HYPRE_BoomerAMGSetAggNumLevels(amg_, 1);
+  HYPRE_BoomerAMGSetRelaxType(amg_, 8);
+  HYPRE_BoomerAMGSetNumSweeps(amg_, 1);
+  HYPRE_BoomerAMGSetStrongThreshold(amg_, 0.25);
+  HYPRE_BoomerAMGSetMaxIter(amg_, 1);
+  HYPRE_BoomerAMGSetTol(amg_, 0.0);
+
+  HYPRE_ParCSRPCGCreate(comm_, &pcg_);
+  HYPRE_ParCSRPCGSetTol(pcg_, options.tolerance);
+  HYPRE_ParCSRPCGSetMaxIter(pcg_, options.max_iterations);
+  HYPRE_ParCSRPCGSetTwoNorm(pcg_, 1);
+  HYPRE_ParCSRPCGSetPrintLevel(pcg_, 0);
+  if (singular_) {
+    // A V-cycle on a singular matrix (its coarsest level near-singular too) returns a large
+    // constant along with the correction; CG then piles it into x, and once it dwarfs the rest
+    // the residual climbs (seen on 64^3 all-Neumann, 2 ranks: 8e-8 at iteration 14, 2e-6 at 19;
+    // a periodic 16x16x8 box stopped at 1.5e-10). Removing the output's mean keeps every search
+    // direction in the range, where the preconditioner is still symmetric.
+    HYPRE_IJVectorCreate(comm_, lower, upper, &ones_);
+    HYPRE_IJVectorSetObjectType(ones_, HYPRE_PARCSR);
+    HYPRE_IJVectorInitialize(ones_);
+    HYPRE_IJVectorAssemble(ones_);
+    HYPRE_IJVectorGetObject(ones_, reinterpret_cast<void**>(&par_ones_));
+    HYPRE_ParVectorSetConstantValues(par_ones_, 1.0);
+    HYPRE_ParCSRPCGSetPrecond(pcg_, mean_free_vcycle, vcycle_setup,
+                              reinterpret_cast<HYPRE_Solver>(this));
+  } else {
+    HYPRE_ParCSRPCGSetPrecond(pcg_, HYPRE_BoomerAMGSolve, HYPRE_BoomerAMGSetup, amg_);
+  }
+  // Builds BoomerAMG's hierarchy (the expensive part), once for all solves.
+  HYPRE_ParCSRPCGSetup(pcg_, par_a_, par_b_, par_x_);
+}
+
+HYPRE_Int BoomerAmgPcgSolver::mean_free_vcycle(HYPRE_Solver self, HYPRE_ParCSRMatrix a,
+                                               HYPRE_ParVector r, HYPRE_ParVector z) {
+  const auto* s = reinterpret_cast<const BoomerAmgPcgSolver*>(self);
+  HYPRE_BoomerAMGSolve(s->amg_, a, r, z);
+  double sum = 0;
+  HYPRE_ParVectorInnerProd(s->par_ones_, z, &sum);
+  hypre_ParVectorAxpy(-sum / s->rows_, reinterpret_cast<hypre_ParVector*>(s->par_ones_),
+                      reinterpret_cast<hypre_ParVector*>(z));
+  return 0;
+}
+
+HYPRE_Int BoomerAmgPcgSolver::vcycle_setup(HYPRE_Solver self, HYPRE_ParCSRMatrix a,
+                                           HYPRE_ParVector r, HYPRE_ParVector z) {
+  return HYPRE_BoomerAMGSetup(reinterpret_cast<const BoomerAmgPcgSolver*>(self)->amg_, a, r, z);
+}
+
+BoomerAmgPcgSolver::~BoomerAmgPcgSolver() {
+  if (pcg_) HYPRE_ParCSRPCGDestroy(pcg_);
+  if (amg_) HYPRE_BoomerAMGDestroy(amg_);
+  if (ones_) HYPRE_IJVectorDestroy(ones_);
+  if (x_) HYPRE_IJVectorDestroy(x_);
+  if (b_) HYPRE_IJVectorDestroy(b_);
+  if (a_) HYPRE_IJMatrixDestroy(a_);
+}
+
+SolveResult BoomerAmgPcgSolver::solve(const CellField& b, CellField& x) {
+  pack(b, local_, b_buf_);
+  if (singular_) remove_mean(b_buf_, rows_, comm_);
+  pack(x, local_, x_buf_);
+  const auto n = static_cast<HYPRE_Int>(indices_.size());
+  HYPRE_IJVectorSetValues(b_, n, indices_.data(), b_buf_.data());
+  HYPRE_IJVectorSetValues(x_, n, indices_.data(), x_buf_.data());
+  HYPRE_IJVectorAssemble(b_);
+  HYPRE_IJVectorAssemble(x_);
+
+  HYPRE_ParCSRPCGSolve(pcg_, par_a_, par_b_, par_x_);
+  SolveResult r;
+  HYPRE_Int it = 0;
+  HYPRE_ParCSRPCGGetNumIterations(pcg_, &it);
+  r.iterations = it;
+  HYPRE_ParCSRPCGGetFinalRelativeResidualNorm(pcg_, &r.relative_residual);
+
+  HYPRE_IJVectorGetValues(x_, n, indices_.data(), x_buf_.data());
+  if (singular_) remove_mean(x_buf_, rows_, comm_);
+  std::size_t m = 0;
+  for_each_cell(local_, [&](int i, int j, int k) { x(i, j, k) = x_buf_[m++]; });
+  return r;
+}
+
+}  // namespace urosim::fluid

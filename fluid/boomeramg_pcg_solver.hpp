@@ -1,0 +1,54 @@
+#pragma once
+/// BoomerAMG-preconditioned CG through hypre's IJ/ParCSR interface (algebraic multigrid: it sees
+/// only the matrix, so it copes with what the Struct interface cannot describe, such as rows whose
+/// boxes do not tile a process grid). The same StencilProblem as StructPcgSolver, assembled row
+/// by row from stencil_row. BoomerAMG: Henson and Yang, Appl. Numer. Math. 41 (2002) 155-177.
+#include <HYPRE.h>  // HYPRE_PARCSR
+#include <HYPRE_IJ_mv.h>
+#include <HYPRE_parcsr_ls.h>
+
+#include <vector>
+
+#include "fluid/linear_solver.hpp"
+
+namespace urosim::fluid {
+
+class BoomerAmgPcgSolver final : public LinearSolver {
+ public:
+  /// `local`: this rank's rows, a sub-box of problem.extent; all ranks' boxes must tile the
+  /// extent. Rank r's global rows follow those of ranks 0..r-1, x fastest within a box.
+  /// Collective over dec.comm(): the setup (BoomerAMG's hierarchy) happens here.
+  /// @throws InputError when the boxes do not tile problem.extent.
+  BoomerAmgPcgSolver(const Decomposition& dec, const Box& local, StencilProblem problem,
+                     SolverOptions options);
+  ~BoomerAmgPcgSolver() override;
+  BoomerAmgPcgSolver(const BoomerAmgPcgSolver&) = delete;
+  BoomerAmgPcgSolver& operator=(const BoomerAmgPcgSolver&) = delete;
+
+  SolveResult solve(const CellField& b, CellField& x) override;
+  bool singular() const override { return singular_; }
+
+ private:
+  // The preconditioner CG calls for a singular system: one V-cycle, then the output's mean
+  // removed. `self` is this solver (hypre hands the precond_data back untouched).
+  static HYPRE_Int mean_free_vcycle(HYPRE_Solver self, HYPRE_ParCSRMatrix a, HYPRE_ParVector r,
+                                    HYPRE_ParVector z);
+  static HYPRE_Int vcycle_setup(HYPRE_Solver self, HYPRE_ParCSRMatrix a, HYPRE_ParVector r,
+                                HYPRE_ParVector z);
+
+  MPI_Comm comm_;
+  Box local_;
+  double rows_ = 0;
+  bool singular_ = true;
+  std::vector<HYPRE_BigInt> indices_;  ///< this rank's global rows, in local_'s cell order
+  std::vector<double> b_buf_, x_buf_;
+  HYPRE_IJMatrix a_ = nullptr;
+  HYPRE_IJVector b_ = nullptr, x_ = nullptr;
+  HYPRE_IJVector ones_ = nullptr;  // the null space, for a singular system
+  // The ParCSR objects the IJ ones hold (destroyed with them).
+  HYPRE_ParCSRMatrix par_a_ = nullptr;
+  HYPRE_ParVector par_b_ = nullptr, par_x_ = nullptr, par_ones_ = nullptr;
+  HYPRE_Solver pcg_ = nullptr, amg_ = nullptr;
+};
+
+}  // namespace urosim::fluid

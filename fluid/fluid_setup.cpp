@@ -1,0 +1,167 @@
+#include "fluid/fluid_setup.hpp"
+
+#include <cmath>
+
+#include "common/error.hpp"
+#include "fluid/verification.hpp"
+
+namespace urosim::fluid {
+
+namespace {
+
+void read_grid(const Node& n, Grid& g) {
+  const YAML::Node cells = n.raw()["cells"];
+  UROSIM_CHECK(n.has("cells") && cells.IsSequence() && cells.size() == 3, n.path_of("cells"),
+               ": expected 3 cell counts [nx, ny, nz]");
+  for (int d = 0; d < 3; ++d) {
+    YAML::Node wrap;
+    wrap["n"] = cells[d];
+    g.cells[d] = static_cast<int>(Node(wrap, cat(n.path_of("cells"), ".", d)).integer("n"));
+    UROSIM_CHECK(g.cells[d] >= 1, n.path_of("cells"), ": ", g.cells[d], " cells in ", "xyz"[d],
+                 "; each direction needs at least 1");
+  }
+  const auto lo = n.quantities("lower", Dim::length, 3), hi = n.quantities("upper", Dim::length, 3);
+  for (int d = 0; d < 3; ++d) {
+    g.lower[d] = lo[d];
+    g.upper[d] = hi[d];
+    UROSIM_CHECK(hi[d] > lo[d], n.path_of("upper"), ": ", "xyz"[d], " = ", hi[d],
+                 " cm must exceed the lower corner's ", lo[d], " cm");
+  }
+  n.done();
+}
+
+std::array<double, 3> three(const std::vector<double>& v) {
+  return {v[0], v[1], v[2]};
+}
+
+}  // namespace
+
+FluidSetup read_fluid_setup(const Node& root, int ranks) {
+  FluidSetup s;
+  const Node fluid = root.child("fluid");
+  // Ranks: a count or a process grid [px, py, pz] (0 entries free).
+  s.ranks = ranks;
+  if (fluid.has("ranks")) {
+    const YAML::Node r = fluid.raw()["ranks"];
+    if (r.IsSequence()) {
+      const auto dims = fluid.quantities("ranks", Dim::none, 3);
+      long product = 1;
+      for (int d = 0; d < 3; ++d) {
+        s.dims[d] = static_cast<int>(dims[d]);
+        UROSIM_CHECK(s.dims[d] >= 0 && s.dims[d] == dims[d], fluid.path_of("ranks"),
+                     ": process grid entries are whole numbers >= 0 (0: free)");
+        if (s.dims[d] > 0) product *= s.dims[d];
+      }
+      UROSIM_CHECK(ranks % product == 0, fluid.path_of("ranks"), ": a process grid of ", s.dims[0],
+                   " x ", s.dims[1], " x ", s.dims[2], " does not fit the ", ranks,
+                   " ranks launched");
+    } else {
+      const long n = fluid.integer("ranks");
+      UROSIM_CHECK(n >= 1, fluid.path_of("ranks"), ": ", n, " must be >= 1");
+      // The launcher may override the scene's count (run --np-fluid): the launched size wins.
+    }
+  }
+  s.properties.density = fluid.quantity("density", Dim::density);
+  s.properties.viscosity = fluid.quantity("viscosity", Dim::viscosity);
+  UROSIM_CHECK(s.properties.density > 0, fluid.path_of("density"), ": ", s.properties.density,
+               " g/cm3 must be > 0");
+  UROSIM_CHECK(s.properties.viscosity > 0, fluid.path_of("viscosity"), ": ", s.properties.viscosity,
+               " P must be > 0 (a dynamic viscosity; urine at 37 C: about 0.007 P)");
+  if (fluid.has("body_force"))
+    s.properties.body_force = three(fluid.quantities("body_force", Dim::none, 3));
+  read_grid(fluid.child("grid"), s.grid);
+  s.boundaries =
+      std::make_unique<BoundaryConditions>(read_boundaries(fluid.child("boundaries"), s.grid));
+  if (auto ps = fluid.optional_child("pressure_solver")) {
+    s.step.method = solver_method(ps->choice("method", solver_method_names(), "pfmg_pcg"));
+    s.step.pressure.tolerance = ps->quantity("tolerance", Dim::none, 1e-8);
+    s.step.pressure.max_iterations = static_cast<int>(ps->integer("max_iterations", 200));
+    UROSIM_CHECK(s.step.pressure.tolerance > 0 && s.step.pressure.tolerance < 1,
+                 ps->path_of("tolerance"), ": ", s.step.pressure.tolerance, " must lie in (0, 1)");
+    UROSIM_CHECK(s.step.pressure.max_iterations > 0, ps->path_of("max_iterations"),
+                 ": must be > 0");
+    ps->done();
+  } else {
+    s.step.pressure.tolerance = 1e-8;
+  }
+  s.step.crank_nicolson =
+      fluid.choice("viscous", {"explicit", "crank_nicolson"}, "explicit") == "crank_nicolson";
+  if (auto init = fluid.optional_child("initial")) {
+    if (init->has("velocity")) {
+      s.initial.kind = InitialCondition::Kind::kUniform;
+      s.initial.velocity = three(init->quantities("velocity", Dim::velocity, 3));
+    } else if (auto tg = init->optional_child("taylor_green")) {
+      s.initial.kind = InitialCondition::Kind::kTaylorGreen;
+      s.initial.amplitude = tg->quantity("amplitude", Dim::velocity);
+      for (int d = 0; d < 2; ++d)
+        UROSIM_CHECK(s.grid.periodic[d], init->path_of("taylor_green"),
+                     ": the vortex needs x and y periodic (fluid.boundaries)");
+      const double lx = s.grid.upper[0] - s.grid.lower[0], ly = s.grid.upper[1] - s.grid.lower[1];
+      UROSIM_CHECK(std::abs(lx - ly) <= 1e-12 * lx, init->path_of("taylor_green"),
+                   ": the box must be square in (x, y) (one period 2 pi / k), got ", lx, " x ", ly,
+                   " cm");
+      tg->done();
+    }
+    init->done();
+  }
+  s.velocity_bound = fluid.quantity("velocity_bound", Dim::velocity, 1e4);
+  for (const Node& p : fluid.list("flow_rates")) {
+    FlowPlane plane;
+    plane.name = p.text("name");
+    plane.normal = static_cast<int>(p.choice("normal", {"x", "y", "z"})[0] - 'x');
+    plane.at = p.quantity("at", Dim::length);
+    UROSIM_CHECK(plane.at >= s.grid.lower[plane.normal] && plane.at <= s.grid.upper[plane.normal],
+                 p.path_of("at"), ": ", plane.at, " cm lies outside the box (",
+                 s.grid.lower[plane.normal], " to ", s.grid.upper[plane.normal], " cm)");
+    s.planes.push_back(plane);
+    p.done();
+  }
+  if (auto cp = fluid.optional_child("checkpoint")) {
+    s.checkpoint = true;
+    s.checkpoint_every = cp->quantity("every", Dim::time, 0.0);
+    if (cp->has("restart")) s.restart = cp->text("restart");
+    cp->done();
+  }
+  fluid.done();
+
+  const Node time = root.child("time");
+  s.dt = time.quantity_or_word("fluid_dt", Dim::time, "auto", std::nullopt);
+  UROSIM_CHECK(!s.dt || *s.dt > 0, time.path_of("fluid_dt"), ": must be > 0 s or auto");
+  s.safety = time.quantity("fluid_safety", Dim::none, 0.5);
+  UROSIM_CHECK(s.safety > 0 && s.safety <= 1, time.path_of("fluid_safety"), ": ", s.safety,
+               " must lie in (0, 1]");
+  s.end_time = time.quantity("end", Dim::time);
+  UROSIM_CHECK(s.end_time > 0, time.path_of("end"), ": must be > 0 s");
+  s.max_steps = time.integer("max_steps", 0);
+  if (time.has("steady_tolerance")) s.steady = time.quantity("steady_tolerance", Dim::none);
+  time.has("solid_dt");
+  time.has("safety");
+  time.done();
+
+  if (auto out = root.optional_child("output")) {
+    s.fields_every = out->quantity("fields_every", Dim::time, 0.0);
+    s.series_every = out->quantity("series_every", Dim::time, 0.0);
+    for (const Node& p : out->list("probes")) {
+      Probe probe;
+      probe.name = p.text("name");
+      probe.at = three(p.quantities("at", Dim::length, 3));
+      for (int d = 0; d < 3; ++d)
+        UROSIM_CHECK(probe.at[d] >= s.grid.lower[d] && probe.at[d] <= s.grid.upper[d],
+                     p.path_of("at"), ": ", "xyz"[d], " = ", probe.at[d],
+                     " cm lies outside the fluid box");
+      s.probes.push_back(probe);
+      p.done();
+    }
+    out->has("dir");
+  }
+  const std::vector<std::string> named =
+      root.has("diagnostics") ? root.texts("diagnostics") : std::vector<std::string>{};
+  for (const std::string& name : named) {
+    UROSIM_CHECK(is_verification(name), "diagnostics: '", name,
+                 "' is not a fluid diagnostic; accepted: ", verification_names());
+    s.verifications.push_back(name);
+  }
+  return s;
+}
+
+}  // namespace urosim::fluid

@@ -1,0 +1,69 @@
+#pragma once
+/// What the fluid executable reads from a scene: the grid and its ranks, the fluid, the
+/// boundaries, the pressure solver, the time step and the outputs. Every key checked.
+#include <array>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/scene.hpp"
+#include "fluid/boundary_conditions.hpp"
+#include "fluid/linear_solver.hpp"
+#include "fluid/navier_stokes.hpp"
+
+namespace urosim::fluid {
+
+/// The velocity at t = 0: at rest, uniform, or the Taylor-Green vortex in the (x, y) plane
+/// (validation.md; the box must be one period 2 pi / k in x and y).
+struct InitialCondition {
+  enum class Kind { kRest, kUniform, kTaylorGreen };
+  Kind kind = Kind::kRest;
+  std::array<double, 3> velocity{};  ///< kUniform
+  double amplitude = 0;              ///< kTaylorGreen: U
+};
+
+struct Probe {
+  std::string name;
+  std::array<double, 3> at{};
+};
+
+/// A plane normal to one axis through which the flow rate is reported (the nearest face plane).
+struct FlowPlane {
+  std::string name;
+  int normal = 0;
+  double at = 0;
+};
+
+struct FluidSetup {
+  Grid grid;
+  std::array<int, 3> dims{0, 0, 0};  ///< process grid (0: free)
+  int ranks = 1;
+  FluidProperties properties;
+  std::unique_ptr<BoundaryConditions> boundaries;
+  StepOptions step;  ///< the pressure solver and the viscous scheme
+  InitialCondition initial;
+
+  std::optional<double> dt;  ///< time.fluid_dt; nullopt: auto
+  double safety = 0.5;       ///< time.fluid_safety: the share of the smallest limit auto takes
+  double end_time = 0;
+  long max_steps = 0;  ///< time.max_steps (0: none)
+  std::optional<double>
+      steady;  ///< time.steady_tolerance: stop when max|du| / max|u| per step is below
+  double velocity_bound = 1e4;  ///< cm/s; beyond it the run has blown up
+
+  double fields_every = 0, series_every = 0;
+  std::vector<Probe> probes;
+  std::vector<FlowPlane> planes;
+  double checkpoint_every = 0;  ///< s; 0: a checkpoint at the end only when restart is asked
+  bool checkpoint = false;
+  std::optional<std::filesystem::path> restart;
+  std::vector<std::string> verifications;  ///< diagnostics the scene names
+};
+
+/// @param ranks  the size of the fluid's communicator (fluid.ranks must agree with it)
+/// @throws InputError naming the key for anything out of range or unknown.
+FluidSetup read_fluid_setup(const Node& root, int ranks);
+
+}  // namespace urosim::fluid

@@ -1,0 +1,528 @@
+/// urosim fluid: the staggered-grid Navier-Stokes solver (thesis 2.2) over MPI ranks, alone (a
+/// fluid-only scene) or, later, as one side of the coupled run.
+///
+/// Sample runs:
+///   ./run configs/cavity.yaml
+///   ./run configs/poiseuille_channel.yaml --set fluid.viscosity=2P --np-fluid 2
+///   mpirun -np 2 build/fluid/fluid configs/taylor_green.yaml --out out/tg
+#include <HYPRE_utilities.h>
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <memory>
+
+#include "common/cli.hpp"
+#include "common/error.hpp"
+#include "common/field_writer.hpp"
+#include "common/log.hpp"
+#include "common/scene.hpp"
+#include "common/summary.hpp"
+#include "fluid/checkpoint.hpp"
+#include "fluid/derived_fields.hpp"
+#include "fluid/fluid_setup.hpp"
+#include "fluid/grid_writer.hpp"
+#include "fluid/verification.hpp"
+
+namespace fs = std::filesystem;
+using namespace urosim;
+using namespace urosim::fluid;
+
+namespace {
+
+double max_all(double v, MPI_Comm comm) {
+  double out = 0;
+  MPI_Allreduce(&v, &out, 1, MPI_DOUBLE, MPI_MAX, comm);
+  return out;
+}
+
+double sum_all(double v, MPI_Comm comm) {
+  double out = 0;
+  MPI_Allreduce(&v, &out, 1, MPI_DOUBLE, MPI_SUM, comm);
+  return out;
+}
+
+void set_initial(NavierStokes& ns, const InitialCondition& init) {
+  const Grid& g = ns.grid();
+  auto& u = ns.state().u;
+  if (init.kind == InitialCondition::Kind::kUniform)
+    for (int c = 0; c < 3; ++c)
+      for_each_cell(u[c].box(), [&](int i, int j, int k) { u[c](i, j, k) = init.velocity[c]; });
+  if (init.kind == InitialCondition::Kind::kTaylorGreen) {
+    const double k = 2 * M_PI / (g.upper[0] - g.lower[0]), a = init.amplitude;
+    const double rho = ns.properties().density;
+    for_each_cell(u[0].box(), [&](int i, int j, int kk) {
+      u[0](i, j, kk) = -a * std::cos(k * (g.face(0, i) - g.lower[0])) *
+                       std::sin(k * (g.centre(1, j) - g.lower[1]));
+    });
+    for_each_cell(u[1].box(), [&](int i, int j, int kk) {
+      u[1](i, j, kk) = a * std::sin(k * (g.centre(0, i) - g.lower[0])) *
+                       std::cos(k * (g.face(1, j) - g.lower[1]));
+    });
+    CellField& p = ns.state().p;
+    for_each_cell(p.box(), [&](int i, int j, int kk) {
+      p(i, j, kk) = -rho * a * a / 4 *
+                    (std::cos(2 * k * (g.centre(0, i) - g.lower[0])) +
+                     std::cos(2 * k * (g.centre(1, j) - g.lower[1])));
+    });
+  }
+  ns.apply_boundaries();
+}
+
+std::vector<CheckpointField> checkpoint_fields(NavierStokes& ns) {
+  auto& st = ns.state();
+  const Grid& g = ns.grid();
+  std::vector<CheckpointField> f;
+  const char* names[3] = {"u", "v", "w"};
+  for (int c = 0; c < 3; ++c) {
+    const Box e = g.face_extent(c);
+    f.push_back({names[c], &st.u[c], {e.hi[0], e.hi[1], e.hi[2]}});
+    f.push_back({cat("h_prev_", names[c]), &st.h_prev[c], {e.hi[0], e.hi[1], e.hi[2]}});
+  }
+  f.push_back({"p", &st.p, g.cells});
+  return f;
+}
+
+/// Where the velocity or pressure is not finite or beyond the bound: "u_y = nan at face (3, 4,
+/// 5), (0.1, 0.2, 0.3) cm", or "" when all is well. Collective.
+std::string blow_up(const NavierStokes& ns, double bound) {
+  const Grid& g = ns.grid();
+  const auto& st = ns.state();
+  double worst = 0;  // inf for a NaN
+  std::string where;
+  const char* names[3] = {"u_x", "u_y", "u_z"};
+  for (int c = 0; c < 3; ++c)
+    for_each_cell(st.u[c].box(), [&](int i, int j, int k) {
+      const double v = st.u[c](i, j, k);
+      const double bad = std::isfinite(v) ? std::abs(v) : std::numeric_limits<double>::infinity();
+      if (bad > bound && bad > worst) {
+        worst = bad;
+        std::array<double, 3> x{g.centre(0, i), g.centre(1, j), g.centre(2, k)};
+        x[c] = g.face(c, std::array<int, 3>{i, j, k}[c]);
+        where = cat(names[c], " = ", v, " cm/s at face (", i, ", ", j, ", ", k, "), (", x[0], ", ",
+                    x[1], ", ", x[2], ") cm");
+      }
+    });
+  for_each_cell(st.p.box(), [&](int i, int j, int k) {
+    if (!std::isfinite(st.p(i, j, k)) && worst < std::numeric_limits<double>::infinity()) {
+      worst = std::numeric_limits<double>::infinity();
+      where = cat("p = ", st.p(i, j, k), " at cell (", i, ", ", j, ", ", k, ")");
+    }
+  });
+  struct {
+    double value;
+    int rank;
+  } mine{worst, ns.decomposition().rank()}, top{};
+  MPI_Allreduce(&mine, &top, 1, MPI_DOUBLE_INT, MPI_MAXLOC, ns.decomposition().comm());
+  if (top.value == 0) return "";
+  int n = static_cast<int>(where.size());
+  MPI_Bcast(&n, 1, MPI_INT, top.rank, ns.decomposition().comm());
+  where.resize(n);
+  MPI_Bcast(where.data(), n, MPI_CHAR, top.rank, ns.decomposition().comm());
+  return where;
+}
+
+double max_speed(const NavierStokes& ns) {
+  double m = 0;
+  for (const auto& c : ns.state().u)
+    for_each_cell(c.box(), [&](int i, int j, int k) { m = std::max(m, std::abs(c(i, j, k))); });
+  return max_all(m, ns.decomposition().comm());
+}
+
+double kinetic_energy(const NavierStokes& ns) {
+  // Half rho u^2 over the faces, each face standing for a cell volume.
+  double e = 0;
+  for (const auto& c : ns.state().u)
+    for_each_cell(c.box(), [&](int i, int j, int k) { e += c(i, j, k) * c(i, j, k); });
+  return 0.5 * ns.properties().density * ns.grid().cell_volume() *
+         sum_all(e, ns.decomposition().comm());
+}
+
+/// The cell-centred velocity and pressure at a point (the cell that holds it). Collective.
+std::array<double, 4> probe(const NavierStokes& ns, const DerivedFields& f, const Probe& p) {
+  const Grid& g = ns.grid();
+  std::array<int, 3> c{};
+  for (int d = 0; d < 3; ++d)
+    c[d] = std::clamp(static_cast<int>((p.at[d] - g.lower[d]) / g.h(d)), 0, g.cells[d] - 1);
+  std::array<double, 4> v{}, all{};
+  if (ns.decomposition().local().contains(c[0], c[1], c[2])) {
+    for (int d = 0; d < 3; ++d)
+      v[d] = f.velocity[d](c[0], c[1], c[2]);
+    v[3] = ns.state().p(c[0], c[1], c[2]);
+  }
+  MPI_Allreduce(v.data(), all.data(), 4, MPI_DOUBLE, MPI_SUM, ns.decomposition().comm());
+  return all;
+}
+
+struct SavedState {
+  std::array<std::vector<double>, 3> u;
+  std::vector<double> p;
+  double time = 0;
+  void save(const FlowState& s) {
+    for (int c = 0; c < 3; ++c)
+      u[c] = s.u[c].data();
+    p = s.p.data();
+    time = s.time;
+  }
+  void restore(FlowState& s) const {
+    for (int c = 0; c < 3; ++c)
+      s.u[c].data() = u[c];
+    s.p.data() = p;
+    s.time = time;
+  }
+};
+
+int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out) {
+  const double t_start = wall_now();
+  int rank = 0, size = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+  const bool leader = rank == 0;
+
+  // 1. The scene, checked key by key.
+  const Scene scene = Scene::load(args.scene, args.overrides);
+  out = out_dir(args, &scene);
+  summary = Summary(scene.name());
+  const Node root = scene.root();
+  root.has("scene");
+  root.has("coupling");
+  root.has("solid");
+  FluidSetup s = read_fluid_setup(root, size);
+  if (auto o = root.optional_child("output")) {
+    o->has("dir");
+    o->done();
+  }
+  root.done();
+
+  // 2. The grid over the ranks, the solver, the initial state (or a restart).
+  const Decomposition dec(comm, s.grid.cells, s.grid.periodic, s.dims);
+  NavierStokes ns(s.grid, dec, *s.boundaries, s.properties, s.step);
+  set_initial(ns, s.initial);
+  if (s.restart) {
+    std::map<std::string, double> scalars{{"time", 0}, {"step", 0}, {"dt_prev", 0}};
+    read_checkpoint(*s.restart, dec, checkpoint_fields(ns), scalars);
+    ns.state().time = scalars["time"];
+    ns.state().step = std::lround(scalars["step"]);
+    ns.state().dt_prev = scalars["dt_prev"];
+    ns.apply_boundaries();
+    if (leader)
+      log_info("fluid: restarted from ", s.restart->string(), " at t = ", ns.state().time,
+               " s, step ", ns.state().step);
+  }
+  const StepLimits limits0 = ns.limits();
+  if (s.dt)
+    UROSIM_CHECK(*s.dt <= limits0.smallest(), "time.fluid_dt: ", *s.dt,
+                 " s is above the stable limit ", limits0.smallest(), " s (convective ",
+                 limits0.convective, " s at Courant 1, viscous ", limits0.viscous,
+                 " s for explicit AB2); use fluid_dt <= ", limits0.smallest(), " s or auto");
+  if (leader) {
+    fs::create_directories(out);
+    std::ofstream echo(out / "scene.yaml");
+    echo << scene.dump() << "\n";
+    log_info("fluid: ", s.grid.cells[0], " x ", s.grid.cells[1], " x ", s.grid.cells[2],
+             " cells on ", size, " rank(s) (", dec.dims()[0], " x ", dec.dims()[1], " x ",
+             dec.dims()[2], "), viscous limit ", limits0.viscous, " s");
+  }
+  MPI_Barrier(comm);
+  summary.set("resolution", "fluid_cells", s.grid.num_cells());
+  summary.set("resolution", "fluid_ranks", static_cast<long>(size));
+
+  // 3. Outputs: fields (HDF5 + XDMF), the series and the probes (CSV, the leader).
+  GridWriter fields(dec, s.grid.lower, s.grid.spacing(), out, "fields");
+  DerivedFields derived(dec.local());
+  const auto write_fields = [&] {
+    derived.compute(ns);
+    fields.write(
+        ns.state().time,
+        {{"velocity", {&derived.velocity[0], &derived.velocity[1], &derived.velocity[2]}},
+         {"pressure", {&ns.state().p}},
+         {"divergence", {&derived.divergence}},
+         {"vorticity", {&derived.vorticity[0], &derived.vorticity[1], &derived.vorticity[2]}}});
+  };
+  std::vector<std::string> columns{"time_s",
+                                   "dt_s",
+                                   "max_velocity",
+                                   "kinetic_energy",
+                                   "pressure_iterations",
+                                   "pressure_residual",
+                                   "max_divergence"};
+  for (const auto& p : s.planes)
+    columns.push_back("flow_rate_" + p.name);
+  std::vector<std::string> probe_columns{"time_s"};
+  for (const auto& p : s.probes)
+    for (const char* q : {"_u", "_v", "_w", "_p"})
+      probe_columns.push_back(p.name + q);
+  std::unique_ptr<CsvWriter> series, probes;
+  if (leader) {
+    series = std::make_unique<CsvWriter>(out / "series.csv", columns);
+    if (!s.probes.empty()) probes = std::make_unique<CsvWriter>(out / "probes.csv", probe_columns);
+  }
+  const double series_every = s.series_every > 0 ? s.series_every : s.end_time / 200;
+  double next_series = ns.state().time, next_fields = ns.state().time + s.fields_every,
+         next_checkpoint = ns.state().time + s.checkpoint_every;
+  SolveResult last{};
+  double last_div = 0;
+  const auto record = [&](double dt) {
+    const double vmax = max_speed(ns), ke = kinetic_energy(ns);
+    std::vector<double> row{
+        ns.state().time,        dt,      vmax, ke, static_cast<double>(last.iterations),
+        last.relative_residual, last_div};
+    for (const auto& p : s.planes)
+      row.push_back(flow_rate(ns, p.normal, p.at));
+    if (series) series->row(row);
+    if (!s.probes.empty()) {
+      derived.compute(ns);
+      std::vector<double> prow{ns.state().time};
+      for (const auto& p : s.probes) {
+        const auto v = probe(ns, derived, p);
+        prow.insert(prow.end(), v.begin(), v.end());
+      }
+      if (probes) probes->row(prow);
+    }
+  };
+  write_fields();
+  record(0.0);
+  next_series += series_every;
+
+  // 4. March to time.end (or a steady state, or time.max_steps).
+  const double h_min = std::min({s.grid.h(0), s.grid.h(1), s.grid.h(2)});
+  long iterations_total = 0, steps = 0, capped = 0;
+  int iterations_max = 0;
+  double residual_max = 0, div_scaled_max = 0, dt_min = std::numeric_limits<double>::infinity(),
+         dt_max = 0, pressure_seconds = 0, step_seconds = 0;
+  bool steady = false;
+  long viscous_iterations = 0;
+  double viscous_residual_max = 0;
+  SavedState good;
+  const double drive_speed = [&] {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (int f = 0; f < 6; ++f)
+      if (!s.grid.periodic[f / 2] && s.boundaries->has(f, BcType::kPressure))
+        for (int b = 0; b < s.grid.cells[tangential(f / 2)[1]]; ++b)
+          for (int a = 0; a < s.grid.cells[tangential(f / 2)[0]]; ++a)
+            if (s.boundaries->at(f, a, b).type == BcType::kPressure) {
+              lo = std::min(lo, s.boundaries->at(f, a, b).pressure);
+              hi = std::max(hi, s.boundaries->at(f, a, b).pressure);
+            }
+    const double rho = s.properties.density, mu = s.properties.viscosity;
+    double width = std::numeric_limits<double>::infinity(), length = 0;
+    for (int d = 0; d < 3; ++d) {
+      if (!s.grid.periodic[d]) width = std::min(width, s.grid.upper[d] - s.grid.lower[d]);
+      length = std::max(length, s.grid.upper[d] - s.grid.lower[d]);
+    }
+    const double f = std::hypot(s.properties.body_force[0], s.properties.body_force[1],
+                                s.properties.body_force[2]);
+    const double gradient = (hi > lo ? (hi - lo) / length : 0.0) + f;
+    const double speed =
+        std::min(std::sqrt(2 * gradient * length / rho), gradient * width * width / (8 * mu));
+    // Nothing drives the flow: any step resolves it; take a hundredth of the run.
+    return speed > 0 ? speed : s.safety * h_min * 100 / s.end_time;
+  }();
+  Progress progress(s.end_time, "t");
+  while (ns.state().time < s.end_time * (1 - 1e-12)) {
+    if (s.max_steps > 0 && steps >= s.max_steps) break;
+    const StepLimits lim = ns.limits();
+    double dt = 0;
+    if (s.dt) {
+      dt = *s.dt;
+      if (dt > lim.convective)
+        throw RunError(cat("time.fluid_dt: ", dt, " s exceeds the convective limit ",
+                           lim.convective, " s (Courant 1) at step ", ns.state().step,
+                           ", t = ", ns.state().time, " s; lower fluid_dt or use auto"));
+    } else {
+      dt = s.safety * lim.smallest();
+      const double prev = ns.state().dt_prev;
+      // From rest, driven by pressures or a body force: the first step resolves the speed they
+      // could reach (the smaller of Bernoulli's and Poiseuille's across the narrowest width);
+      // then the step grows at most 20% a step until the flow's own limit takes over.
+      if (prev == 0 && !std::isfinite(dt)) dt = s.safety * h_min / drive_speed;
+      // AB2 with variable steps stays accurate and stable when the step grows gently. Under
+      // Crank-Nicolson each new dt sets up the Helmholtz solvers again: keep the step until
+      // the limit forces it down or allows 20% more.
+      if (prev > 0) dt = std::min(dt, 1.2 * prev);
+      if (prev > 0 && ns.crank_nicolson() && dt >= prev && dt < 1.2 * prev) dt = prev;
+    }
+    dt = std::min(dt, s.end_time - ns.state().time);
+    good.save(ns.state());
+    const double t0 = wall_now();
+    ns.predict(dt);
+    const double t1 = wall_now();
+    last = ns.project();
+    if (ns.crank_nicolson()) {
+      viscous_iterations += ns.last_viscous_solve().iterations;
+      viscous_residual_max =
+          std::max(viscous_residual_max, ns.last_viscous_solve().relative_residual);
+    }
+    const double t2 = wall_now();
+    step_seconds += t2 - t0;
+    pressure_seconds += t2 - t1;  // the projection: mostly the pressure solve
+    ++steps;
+    iterations_total += last.iterations;
+    iterations_max = std::max(iterations_max, last.iterations);
+    residual_max = std::max(residual_max, last.relative_residual);
+    if (last.iterations >= s.step.pressure.max_iterations) ++capped;
+    dt_min = std::min(dt_min, dt);
+    dt_max = std::max(dt_max, dt);
+
+    const std::string bad = blow_up(ns, s.velocity_bound);
+    if (!bad.empty()) {
+      const long step = ns.state().step;
+      const double t = ns.state().time;
+      good.restore(ns.state());
+      ns.apply_boundaries();
+      write_fields();
+      throw RunError(cat("fluid: the solution blew up at step ", step, " (t = ", t, " s): ", bad,
+                         " (bound fluid.velocity_bound = ", s.velocity_bound,
+                         " cm/s); fields.xdmf holds the last good step, t = ", good.time,
+                         " s; lower time.fluid_dt or fluid_safety"));
+    }
+    last_div = ns.max_divergence();
+    const double vmax = max_speed(ns);
+    if (vmax > 0) div_scaled_max = std::max(div_scaled_max, last_div * h_min / vmax);
+    if (s.steady) {
+      double change = 0;
+      for (int c = 0; c < 3; ++c) {
+        std::size_t n = 0;
+        for (double v : ns.state().u[c].data())
+          change = std::max(change, std::abs(v - good.u[c][n++]));
+      }
+      change = max_all(change, comm);
+      if (vmax > 0 && change / vmax < *s.steady) steady = true;
+    }
+    const double t = ns.state().time;
+    const bool end =
+        steady || t >= s.end_time * (1 - 1e-12) || (s.max_steps > 0 && steps >= s.max_steps);
+    if (t >= next_series - 1e-12 * dt || end) {
+      record(dt);
+      while (next_series <= t + 1e-12 * dt)
+        next_series += series_every;
+    }
+    if (s.fields_every > 0 && t >= next_fields - 1e-12 * dt && !end) {
+      write_fields();
+      while (next_fields <= t + 1e-12 * dt)
+        next_fields += s.fields_every;
+    }
+    if (s.checkpoint && s.checkpoint_every > 0 && t >= next_checkpoint - 1e-12 * dt && !end) {
+      write_checkpoint(out / "checkpoint.h5", dec, checkpoint_fields(ns),
+                       {{"time", t},
+                        {"step", static_cast<double>(ns.state().step)},
+                        {"dt_prev", ns.state().dt_prev}});
+      while (next_checkpoint <= t + 1e-12 * dt)
+        next_checkpoint += s.checkpoint_every;
+    }
+    if (leader) progress.update(t, ns.state().step);
+    if (steady) break;
+  }
+  if (leader) progress.finish(ns.state().time, ns.state().step);
+  write_fields();
+  if (s.checkpoint)
+    write_checkpoint(out / "checkpoint.h5", dec, checkpoint_fields(ns),
+                     {{"time", ns.state().time},
+                      {"step", static_cast<double>(ns.state().step)},
+                      {"dt_prev", ns.state().dt_prev}});
+
+  // 5. Results: the verification the scene names, the velocity, the solver, the cost.
+  for (const auto& name : s.verifications)
+    verify(name, ns, s, summary);
+  summary.result("max_velocity", max_speed(ns));
+  summary.result("kinetic_energy", kinetic_energy(ns));
+  for (const auto& p : s.planes)
+    summary.result("flow_rate_" + p.name, flow_rate(ns, p.normal, p.at));
+  summary.result("max_divergence_scaled", div_scaled_max);
+  summary.result("final_time", ns.state().time);
+  if (s.steady) summary.set("results", "steady", steady);
+  summary.set("steps", "fluid", ns.state().step);
+  summary.set("pressure_solver", "method", solver_method_names()[static_cast<int>(s.step.method)]);
+  summary.set("pressure_solver", "tolerance", s.step.pressure.tolerance);
+  summary.set("pressure_solver", "iterations_mean",
+              steps > 0 ? static_cast<double>(iterations_total) / steps : 0.0);
+  summary.set("pressure_solver", "iterations_max", static_cast<long>(iterations_max));
+  summary.set("pressure_solver", "relative_residual_max", residual_max);
+  summary.set("pressure_solver", "solves_at_iteration_cap", capped);
+  summary.set("viscous", "scheme",
+              std::string(s.step.crank_nicolson ? "crank_nicolson" : "explicit"));
+  const StepLimits lim = ns.limits();
+  summary.set("time_step", "fluid_dt_min", steps > 0 ? dt_min : 0.0);
+  summary.set("time_step", "fluid_dt_max", dt_max);
+  summary.set("time_step", "convective_limit_at_end", lim.convective);
+  summary.set("time_step", "viscous_limit", lim.viscous);
+  summary.set("cost", "seconds_per_step", steps > 0 ? step_seconds / steps : 0.0);
+  summary.set("cost", "projection_share", step_seconds > 0 ? pressure_seconds / step_seconds : 0.0);
+  summary.set("cost", "ns_per_cell_step",
+              steps > 0
+                  ? 1e9 * step_seconds * size / (steps * static_cast<double>(s.grid.num_cells()))
+                  : 0.0);
+  summary.set("cost", "setup_seconds", t_start > 0 ? 0.0 : 0.0);
+  summary.set("files", "fields", std::string("fields.xdmf"));
+  summary.set("files", "series", std::string("series.csv"));
+  if (!s.probes.empty()) summary.set("files", "probes", std::string("probes.csv"));
+  if (s.checkpoint) summary.set("files", "checkpoint", std::string("checkpoint.h5"));
+  return 0;
+}
+
+/// After a failure on some rank: if every rank of `comm` failed too (the usual case: the same
+/// scene, the same collective checks), they all reach this barrier and exit in order; a rank
+/// that failed alone aborts the job after a few seconds rather than leave the others waiting.
+bool all_failed(MPI_Comm comm, double seconds) {
+  MPI_Request req;
+  MPI_Ibarrier(comm, &req);
+  const double t0 = wall_now();
+  int done = 0;
+  while (!done && wall_now() - t0 < seconds)
+    MPI_Test(&req, &done, MPI_STATUS_IGNORE);
+  return done != 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  HYPRE_Init();
+  MPI_Comm comm = MPI_COMM_NULL, errors = MPI_COMM_NULL;
+  MPI_Comm_dup(MPI_COMM_WORLD, &comm);
+  MPI_Comm_dup(MPI_COMM_WORLD, &errors);
+  int rank = 0, size = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+  set_log_prefix(size > 1 ? cat("[fluid ", rank, "] ") : "[fluid] ");
+  Summary summary("unknown");
+  fs::path out;
+  const double t0 = wall_now();
+  int status = 0;
+  CommandLine args;
+  try {
+    args = parse_command_line("fluid", argc, argv);
+    out = out_dir(args, nullptr);
+    status = run(args, comm, summary, out);
+    summary.set_ok();
+  } catch (const InputError& e) {
+    summary.set_failed(e.what());
+    status = 2;
+  } catch (const RunError& e) {
+    summary.set_failed(e.what());
+    status = 3;
+  } catch (const std::exception& e) {
+    summary.set_failed(e.what());
+    status = 1;
+  }
+  const bool together = status == 0 || all_failed(errors, 10.0);
+  summary.set_wall_seconds(wall_now() - t0);
+  summary.set("peak_memory_mb", "fluid", peak_memory_mb());
+  if (status != 0 && (rank == 0 || !together))
+    std::fprintf(stderr, "fluid: error: %s\n", summary.yaml()["error"].as<std::string>().c_str());
+  if (!out.empty() && (rank == 0 || !together)) {
+    std::error_code ec;
+    fs::create_directories(out, ec);
+    summary.write(out / "summary.yaml");
+  }
+  if (!together) MPI_Abort(MPI_COMM_WORLD, status);
+  MPI_Comm_free(&errors);
+  MPI_Comm_free(&comm);
+  HYPRE_Finalize();
+  MPI_Finalize();
+  return status;
+}

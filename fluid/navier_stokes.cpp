@@ -1,0 +1,337 @@
+#include "fluid/navier_stokes.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "common/error.hpp"
+
+namespace urosim::fluid {
+
+namespace {
+
+// Flat access to a field in global indices: at(i, j, k) = data[offset + i + sy j + sz k], so a
+// stencil's neighbours are fixed strides away.
+struct View {
+  const double* data;
+  long offset, sy, sz;
+  explicit View(const CellField& f)
+      : data(f.data().data()),
+        sy(f.grown().size(0)),
+        sz(static_cast<long>(f.grown().size(0)) * f.grown().size(1)) {
+    offset = -(f.grown().lo[0] + sy * f.grown().lo[1] + sz * f.grown().lo[2]);
+  }
+  long index(int i, int j, int k) const { return offset + i + sy * j + sz * k; }
+  long stride(int d) const { return d == 0 ? 1 : d == 1 ? sy : sz; }
+};
+
+}  // namespace
+
+NavierStokes::NavierStokes(const Grid& grid, const Decomposition& dec, const BoundaryConditions& bc,
+                           FluidProperties properties, StepOptions options, int ghosts)
+    : grid_(grid),
+      dec_(dec),
+      bc_(bc),
+      props_(properties),
+      state_{{CellField(face_box(grid, dec, 0), ghosts), CellField(face_box(grid, dec, 1), ghosts),
+              CellField(face_box(grid, dec, 2), ghosts)},
+             CellField(dec.local(), ghosts),
+             {CellField(face_box(grid, dec, 0), 0), CellField(face_box(grid, dec, 1), 0),
+              CellField(face_box(grid, dec, 2), 0)}},
+      h_now_{CellField(face_box(grid, dec, 0), 0), CellField(face_box(grid, dec, 1), 0),
+             CellField(face_box(grid, dec, 2), 0)},
+      rhs_(dec.local(), 0),
+      options_(options),
+      increment_(options.crank_nicolson ? dec.local() : Box{}, ghosts),
+      helmholtz_rhs_{CellField(options.crank_nicolson ? face_box(grid, dec, 0) : Box{}, 0),
+                     CellField(options.crank_nicolson ? face_box(grid, dec, 1) : Box{}, 0),
+                     CellField(options.crank_nicolson ? face_box(grid, dec, 2) : Box{}, 0)} {
+  UROSIM_CHECK(props_.density > 0, "fluid.density: ", props_.density, " g/cm3 must be > 0");
+  UROSIM_CHECK(props_.viscosity > 0, "fluid.viscosity: ", props_.viscosity,
+               " P must be > 0 (a dynamic viscosity; water at 37 C: 0.007 P)");
+  for (int f = 0; f < 6; ++f) {
+    if (grid.periodic[f / 2]) continue;
+    const auto t = tangential(f / 2);
+    for (int b = 0; b < grid.cells[t[1]]; ++b)
+      for (int a = 0; a < grid.cells[t[0]]; ++a) {
+        const auto& v = bc.at(f, a, b).velocity;
+        for (int d = 0; d < 3; ++d)
+          boundary_rate_ = std::max(boundary_rate_, std::abs(v[d]) / grid.h(d));
+      }
+  }
+  StencilProblem poisson;
+  poisson.extent = grid.cell_extent();
+  poisson.spacing = grid.spacing();
+  poisson.ghost = [&bc](int f, int i, int j, int k) { return bc.pressure_rule(f, i, j, k); };
+  if (options.crank_nicolson)
+    for (int f = 0; f < 6; ++f)
+      UROSIM_CHECK(
+          grid.periodic[f / 2] || !(bc.has(f, BcType::kVelocity) && bc.has(f, BcType::kPressure)),
+          "fluid.viscous: crank_nicolson does not take a velocity inflow and a pressure "
+          "region on one face (face ",
+          f, "); use viscous: explicit");
+  poisson_ =
+      make_linear_solver(options.method, dec, dec.local(), std::move(poisson), options.pressure);
+}
+
+void NavierStokes::apply_boundaries() {
+  bc_.apply(state_.u, dec_);
+  bc_.apply_pressure(state_.p, dec_);
+}
+
+// H = -div(u_c u) + nu Lap u_c at the faces of component c (Eqs 2.17-2.18, 2.26-2.28). Under
+// Crank-Nicolson h gets the convection alone (only it is extrapolated) and half_viscous the
+// explicit half, nu / 2 Lap u_c.
+void NavierStokes::compute_h(int c, CellField& h, CellField* half_viscous) const {
+  const auto& u = state_.u;
+  const View vc(u[c]);
+  const std::array<View, 3> v{View(u[0]), View(u[1]), View(u[2])};
+  const double* uc = u[c].data().data();
+  std::array<const double*, 3> ud{u[0].data().data(), u[1].data().data(), u[2].data().data()};
+  const double nu = props_.nu();
+  std::array<double, 3> inv_h{}, inv_h2{};
+  for (int d = 0; d < 3; ++d) {
+    inv_h[d] = 1.0 / grid_.h(d);
+    inv_h2[d] = inv_h[d] * inv_h[d];
+  }
+  const Box& b = h.box();
+  const View vh(h);
+  double* out = h.data().data();
+  double* half = half_viscous ? half_viscous->data().data() : nullptr;
+  for (int k = b.lo[2]; k < b.hi[2]; ++k)
+    for (int j = b.lo[1]; j < b.hi[1]; ++j) {
+      const long oc = vc.index(b.lo[0], j, k);
+      std::array<long, 3> od{v[0].index(b.lo[0], j, k), v[1].index(b.lo[0], j, k),
+                             v[2].index(b.lo[0], j, k)};
+      const long oh = vh.index(b.lo[0], j, k);
+      for (int i = 0; i < b.size(0); ++i) {
+        const long n = oc + i;
+        double conv = 0, lap = 0;
+        for (int d = 0; d < 3; ++d) {
+          const long sc = vc.stride(d), sd = v[d].stride(d), sdc = v[d].stride(c);
+          const long m = od[d] + i;
+          // Fluxes of u_c through the faces of its control volume normal to d: u_c averaged
+          // along d, the transporting u_d averaged along c (Eq 2.18).
+          const double plus = 0.25 * (uc[n] + uc[n + sc]) * (ud[d][m + sd - sdc] + ud[d][m + sd]);
+          const double minus = 0.25 * (uc[n - sc] + uc[n]) * (ud[d][m - sdc] + ud[d][m]);
+          conv += (plus - minus) * inv_h[d];
+          lap += (uc[n + sc] - 2 * uc[n] + uc[n - sc]) * inv_h2[d];
+        }
+        if (half_viscous) {
+          out[oh + i] = -conv;
+          half[oh + i] = 0.5 * nu * lap;
+        } else {
+          out[oh + i] = -conv + nu * lap;
+        }
+      }
+    }
+}
+
+void NavierStokes::predict(double dt) {
+  UROSIM_ASSERT(dt > 0);
+  const double r = state_.dt_prev > 0 ? dt / state_.dt_prev : 0.0;
+  dt_ = dt;
+  beta_ = 1 + r / 2;
+  const double rho = props_.density;
+  const bool cn = options_.crank_nicolson;
+  // All of H^n first: it reads every component of u^n.
+  for (int c = 0; c < 3; ++c)
+    compute_h(c, h_now_[c], cn ? &helmholtz_rhs_[c] : nullptr);
+  for (int c = 0; c < 3; ++c) {
+    CellField& uc = state_.u[c];
+    const CellField& hn = h_now_[c];
+    const CellField& hp = state_.h_prev[c];
+    CellField& half = helmholtz_rhs_[c];
+    const View vp(state_.p);
+    const double* p = state_.p.data().data();
+    const long sp = vp.stride(c);
+    const double inv_h = 1.0 / grid_.h(c), f = props_.body_force[c] / rho;
+    const double alpha = cn ? 2.0 / (props_.nu() * dt) : 0.0;
+    for_each_cell(uc.box(), [&](int i, int j, int k) {
+      const long m = vp.index(i, j, k);
+      const double grad_prev = (p[m] - p[m - sp]) * inv_h / rho;
+      const double extrapolated = r > 0 ? beta_ * hn(i, j, k) - (r / 2) * hp(i, j, k) : hn(i, j, k);
+      // Eq 2.39's pressure history, or the whole old gradient of the incremental form.
+      const double pressure = cn ? -grad_prev : (r / 2) * grad_prev;
+      const double explicit_part = dt * (extrapolated + pressure + f);
+      if (cn)
+        half(i, j, k) = alpha * (uc(i, j, k) + explicit_part + dt * half(i, j, k));
+      else
+        uc(i, j, k) += explicit_part;
+    });
+  }
+  std::swap(state_.h_prev, h_now_);
+  if (cn)
+    for (int c = 0; c < 3; ++c)
+      viscous_solve(c, dt);
+  bc_.set_fixed(state_.u, dec_);
+}
+
+// (alpha - Lap_h) u* = alpha R for component c: the walls' velocities enter as Dirichlet ghosts
+// of the tangential components, the given normal velocities as fixed rows (stencil_problem.hpp).
+void NavierStokes::viscous_solve(int c, double dt) {
+  if (helmholtz_dt_ != dt) {
+    for (int e = 0; e < 3; ++e) {
+      StencilProblem prob;
+      prob.extent = grid_.face_extent(e);
+      prob.spacing = grid_.spacing();
+      prob.shift = 2.0 / (props_.nu() * dt);
+      prob.ghost = [this, e](int f, int i, int j, int k) {
+        if (f / 2 == e) return GhostRule::kNeumann;  // beyond a pressure face's unknown
+        const std::array<int, 3> idx{i, j, k};
+        const auto t = tangential(f / 2);
+        const BcType type = bc_.at(f, idx[t[0]], idx[t[1]]).type;
+        return type == BcType::kNoSlip || type == BcType::kVelocity ? GhostRule::kDirichlet
+                                                                    : GhostRule::kNeumann;
+      };
+      prob.fixed = [this, e](int i, int j, int k) {
+        if (grid_.periodic[e]) return false;
+        const std::array<int, 3> idx{i, j, k};
+        const auto t = tangential(e);
+        if (idx[e] == 0) return bc_.fixed(2 * e, idx[t[0]], idx[t[1]]);
+        if (idx[e] == grid_.cells[e]) return bc_.fixed(2 * e + 1, idx[t[0]], idx[t[1]]);
+        return false;
+      };
+      helmholtz_[e] = make_linear_solver(options_.method, dec_, face_box(grid_, dec_, e),
+                                         std::move(prob), options_.pressure);
+    }
+    helmholtz_dt_ = dt;
+  }
+  CellField& b = helmholtz_rhs_[c];
+  CellField& u = state_.u[c];
+  for (int d = 0; d < 3; ++d) {
+    if (grid_.periodic[d]) continue;
+    const double coupling = 1.0 / (grid_.h(d) * grid_.h(d));
+    const auto t = tangential(d);
+    for (int side = 0; side < 2; ++side) {
+      if (side == 0 ? !dec_.at_lower(d) : !dec_.at_upper(d)) continue;
+      const int f = 2 * d + side;
+      Box rows = b.box();
+      // (A fixed row's neighbours on other ranks would be missed: the constructor refuses the
+      // one case where that matters, a given inflow next to a pressure region on one face.)
+      if (d == c) {
+        // The fixed face itself keeps its value; the row next to it takes c * value.
+        const int face = side == 0 ? 0 : grid_.cells[d];
+        rows.lo[d] = face;
+        rows.hi[d] = face + 1;
+        for_each_cell(rows, [&](int i, int j, int k) {
+          const std::array<int, 3> idx{i, j, k};
+          if (!bc_.fixed(f, idx[t[0]], idx[t[1]])) return;
+          b(i, j, k) = u(i, j, k);
+          for (int a = 0; a < 3; ++a)
+            for (int step : {-1, 1}) {
+              std::array<int, 3> n = idx;
+              n[a] += step;
+              if (!b.box().contains(n[0], n[1], n[2])) continue;
+              const bool neighbour_fixed = a == d ? false : bc_.fixed(f, n[t[0]], n[t[1]]);
+              if (!neighbour_fixed) b(n[0], n[1], n[2]) += u(i, j, k) / (grid_.h(a) * grid_.h(a));
+            }
+        });
+        continue;
+      }
+      rows.lo[d] = side == 0 ? 0 : grid_.cells[d] - 1;
+      rows.hi[d] = rows.lo[d] + 1;
+      for_each_cell(rows, [&](int i, int j, int k) {
+        const std::array<int, 3> idx{i, j, k};
+        const BoundaryEntry& e = bc_.at(f, idx[t[0]], idx[t[1]]);
+        if (e.type == BcType::kNoSlip || e.type == BcType::kVelocity)
+          b(i, j, k) += 2 * coupling * e.velocity[c];
+      });
+    }
+  }
+  last_viscous_ = helmholtz_[c]->solve(b, u);
+}
+
+SolveResult NavierStokes::project() {
+  auto& u = state_.u;
+  for (auto& c : u)
+    exchange_ghosts(c, dec_);
+  // Explicit (Eq 2.40): the pressure itself, b = -rho div u* / (beta dt) + 2 c p_b beside a
+  // pressure face. Crank-Nicolson: the increment phi, b = -rho div u* / dt, phi = 0 there.
+  const bool cn = options_.crank_nicolson;
+  const double step_factor = cn ? dt_ : beta_ * dt_;
+  const double scale = props_.density / step_factor;
+  for_each_cell(dec_.local(),
+                [&](int i, int j, int k) { rhs_(i, j, k) = -scale * divergence(i, j, k); });
+  for (int d = 0; d < 3 && !cn; ++d) {
+    if (grid_.periodic[d]) continue;
+    const double c = 1.0 / (grid_.h(d) * grid_.h(d));
+    const auto t = tangential(d);
+    for (int side = 0; side < 2; ++side) {
+      if (side == 0 ? !dec_.at_lower(d) : !dec_.at_upper(d)) continue;
+      Box row = dec_.local();
+      row.lo[d] = side == 0 ? 0 : grid_.cells[d] - 1;
+      row.hi[d] = row.lo[d] + 1;
+      for_each_cell(row, [&](int i, int j, int k) {
+        const std::array<int, 3> idx{i, j, k};
+        const BoundaryEntry& e = bc_.at(2 * d + side, idx[t[0]], idx[t[1]]);
+        if (e.type == BcType::kPressure) rhs_(i, j, k) += 2 * c * e.pressure;
+      });
+    }
+  }
+  CellField& solved = cn ? increment_ : state_.p;
+  const SolveResult result = poisson_->solve(rhs_, solved);
+  bc_.apply_pressure(solved, dec_, /*increment=*/cn);
+  const double rho = props_.density;
+  for (int c = 0; c < 3; ++c) {
+    const View vp(solved);
+    const double* p = solved.data().data();
+    const long sp = vp.stride(c);
+    const double factor = step_factor / (rho * grid_.h(c));
+    for_each_cell(u[c].box(), [&](int i, int j, int k) {
+      const long m = vp.index(i, j, k);
+      u[c](i, j, k) -= factor * (p[m] - p[m - sp]);
+    });
+  }
+  if (cn) {
+    for_each_cell(dec_.local(),
+                  [&](int i, int j, int k) { state_.p(i, j, k) += increment_(i, j, k); });
+    bc_.apply_pressure(state_.p, dec_);
+  }
+  bc_.apply(u, dec_);
+  state_.time += dt_;
+  state_.step += 1;
+  state_.dt_prev = dt_;
+  return result;
+}
+
+double NavierStokes::divergence(int i, int j, int k) const {
+  const auto& u = state_.u;
+  return (u[0](i + 1, j, k) - u[0](i, j, k)) / grid_.h(0) +
+         (u[1](i, j + 1, k) - u[1](i, j, k)) / grid_.h(1) +
+         (u[2](i, j, k + 1) - u[2](i, j, k)) / grid_.h(2);
+}
+
+double NavierStokes::max_divergence() const {
+  double m = 0;
+  for_each_cell(dec_.local(),
+                [&](int i, int j, int k) { m = std::max(m, std::abs(divergence(i, j, k))); });
+  double all = 0;
+  MPI_Allreduce(&m, &all, 1, MPI_DOUBLE, MPI_MAX, dec_.comm());
+  return all;
+}
+
+StepLimits NavierStokes::limits() const {
+  const auto& u = state_.u;
+  double rate = 0;  // max over cells of sum_d |u_d| / h_d
+  for_each_cell(dec_.local(), [&](int i, int j, int k) {
+    const double s = std::max(std::abs(u[0](i, j, k)), std::abs(u[0](i + 1, j, k))) / grid_.h(0) +
+                     std::max(std::abs(u[1](i, j, k)), std::abs(u[1](i, j + 1, k))) / grid_.h(1) +
+                     std::max(std::abs(u[2](i, j, k)), std::abs(u[2](i, j, k + 1))) / grid_.h(2);
+    rate = std::max(rate, s);
+  });
+  double all = 0;
+  MPI_Allreduce(&rate, &all, 1, MPI_DOUBLE, MPI_MAX, dec_.comm());
+  // The boundaries' speeds (a lid, an inflow) are the flow's too, before it has them.
+  all = std::max(all, boundary_rate_);
+  StepLimits l;
+  l.convective = all > 0 ? 1.0 / all : std::numeric_limits<double>::infinity();
+  double sum = 0;
+  for (int d = 0; d < 3; ++d)
+    sum += 1.0 / (grid_.h(d) * grid_.h(d));
+  l.viscous = options_.crank_nicolson ? std::numeric_limits<double>::infinity()
+                                      : 1.0 / (4.0 * props_.nu() * sum);
+  return l;
+}
+
+}  // namespace urosim::fluid
