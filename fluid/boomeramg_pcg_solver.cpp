@@ -5,6 +5,7 @@
 
 // hypre 2.26 has no public axpy on a ParVector; its own drivers use this header too.
 #include <_hypre_parcsr_mv.h>
+
 #include "common/error.hpp"
 
 namespace urosim::fluid {
@@ -38,15 +39,34 @@ class RowNumbering {
   long first(int rank) const { return offsets_[rank]; }
   long total() const { return offsets_.back(); }
 
-  /// The row of cell (i, j, k); the boxes must tile the extent.
+  /// Whether the boxes tile `extent`: inside it, disjoint, and as many cells. The same answer on
+  /// every rank (all hold the same boxes), so a check on it is collective-safe.
+  bool tiles(const Box& extent) const {
+    if (total() != extent.num_cells()) return false;
+    for (std::size_t r = 0; r < boxes_.size(); ++r) {
+      const Box& b = boxes_[r];
+      if (b.empty()) continue;
+      for (int d = 0; d < 3; ++d)
+        if (b.lo[d] < extent.lo[d] || b.hi[d] > extent.hi[d]) return false;
+      for (std::size_t q = r + 1; q < boxes_.size(); ++q) {
+        const Box& c = boxes_[q];
+        bool apart = c.empty();
+        for (int d = 0; d < 3; ++d)
+          apart = apart || c.hi[d] <= b.lo[d] || b.hi[d] <= c.lo[d];
+        if (!apart) return false;
+      }
+    }
+    return true;
+  }
+
+  /// The row of cell (i, j, k), a cell of the tiled extent.
   HYPRE_BigInt row(int i, int j, int k) {
     // Most lookups are neighbours in the box of the previous one: try it before searching.
     if (!boxes_[hint_].contains(i, j, k)) {
       std::size_t r = 0;
-      while (r < boxes_.size() && !boxes_[r].contains(i, j, k))
+      while (r + 1 < boxes_.size() && !boxes_[r].contains(i, j, k))
         ++r;
-      UROSIM_CHECK(r < boxes_.size(), "fluid linear solver: cell (", i, ", ", j, ", ", k,
-                   ") is in no rank's box; the boxes must tile the extent");
+      UROSIM_ASSERT(boxes_[r].contains(i, j, k));
       hint_ = r;
     }
     const Box& b = boxes_[hint_];
@@ -79,15 +99,9 @@ BoomerAmgPcgSolver::BoomerAmgPcgSolver(const Decomposition& dec, const Box& loca
   rows_ = static_cast<double>(problem.extent.num_cells());
   singular_ = is_singular(problem, dec.periodic(), local, comm_);
   RowNumbering numbering(local, comm_);
-  // Every rank sees the same gathered boxes, so these checks throw on all ranks or none.
-  for (const Box& b : numbering.boxes())
-    for (int d = 0; d < 3; ++d)
-      UROSIM_CHECK(
-          b.empty() || (b.lo[d] >= problem.extent.lo[d] && b.hi[d] <= problem.extent.hi[d]),
-          "fluid linear solver: a rank's box leaves the extent in direction ", d);
-  UROSIM_CHECK(numbering.total() == problem.extent.num_cells(), "fluid linear solver: the ranks' ",
-               numbering.total(), " rows do not tile the extent's ", problem.extent.num_cells(),
-               " cells");
+  UROSIM_CHECK(numbering.tiles(problem.extent),
+               "fluid linear solver: the ranks' boxes do not tile the extent (each cell of it on "
+               "exactly one rank); pass each rank its own part of it as `local`");
   UROSIM_CHECK(numbering.total() <= std::numeric_limits<HYPRE_BigInt>::max(),
                "fluid linear solver: ", numbering.total(),
                " rows exceed hypre's 32-bit indices; use pfmg_pcg or a hypre built with "
@@ -98,9 +112,10 @@ BoomerAmgPcgSolver::BoomerAmgPcgSolver(const Decomposition& dec, const Box& loca
   const HYPRE_BigInt lower = static_cast<HYPRE_BigInt>(numbering.first(rank));
   const HYPRE_BigInt upper = static_cast<HYPRE_BigInt>(numbering.first(rank + 1)) - 1;
 
-  // The rows as CSR: the diagonal first (hypre's smoothers expect it there), then the nonzero
-  // couplings. Two couplings can reach the same cell (a periodic direction of 1 or 2 cells); they
-  // are summed, as the Struct interface's matvec sums them, since IJ's SetValues would keep one.
+  // The rows as CSR: the diagonal first (where ParCSR's relaxation looks for it), then the
+  // nonzero couplings. Two couplings can reach the same cell (a periodic direction of 1 or 2
+  // cells): they are summed here, as the Struct interface's matvec sums them, because IJ's
+  // SetValues sets a repeated column rather than adding to it.
   std::vector<HYPRE_Int> ncols, diag_sizes, offd_sizes;
   std::vector<HYPRE_BigInt> cols;
   std::vector<double> values;
@@ -184,11 +199,12 @@ BoomerAmgPcgSolver::BoomerAmgPcgSolver(const Decomposition& dec, const Box& loca
   HYPRE_ParCSRPCGSetTwoNorm(pcg_, 1);
   HYPRE_ParCSRPCGSetPrintLevel(pcg_, 0);
   if (singular_) {
-    // A V-cycle on a singular matrix (its coarsest level near-singular too) returns a large
-    // constant along with the correction; CG then piles it into x, and once it dwarfs the rest
-    // the residual climbs (seen on 64^3 all-Neumann, 2 ranks: 8e-8 at iteration 14, 2e-6 at 19;
-    // a periodic 16x16x8 box stopped at 1.5e-10). Removing the output's mean keeps every search
-    // direction in the range, where the preconditioner is still symmetric.
+    // The V-cycle of a singular matrix (its coarse levels nearly singular too) returns some
+    // constant along with the correction; the matrix does not see it, so CG cannot control it,
+    // and once it dwarfs the rest in x the residual climbs (64^3 all-Neumann, 2 ranks, threshold
+    // 0.5: 8e-8 at iteration 14, then 2e-6 at 19; a periodic 16^2 x 8 box stopped at 1.5e-10
+    // with HYPRE_ERROR_CONV). Removing the output's mean keeps every search direction in the
+    // range, where the preconditioner is still symmetric; it fixed both.
     HYPRE_IJVectorCreate(comm_, lower, upper, &ones_);
     HYPRE_IJVectorSetObjectType(ones_, HYPRE_PARCSR);
     HYPRE_IJVectorInitialize(ones_);
@@ -207,12 +223,12 @@ BoomerAmgPcgSolver::BoomerAmgPcgSolver(const Decomposition& dec, const Box& loca
 HYPRE_Int BoomerAmgPcgSolver::mean_free_vcycle(HYPRE_Solver self, HYPRE_ParCSRMatrix a,
                                                HYPRE_ParVector r, HYPRE_ParVector z) {
   const auto* s = reinterpret_cast<const BoomerAmgPcgSolver*>(self);
-  HYPRE_BoomerAMGSolve(s->amg_, a, r, z);
+  const HYPRE_Int err = HYPRE_BoomerAMGSolve(s->amg_, a, r, z);
   double sum = 0;
   HYPRE_ParVectorInnerProd(s->par_ones_, z, &sum);
   hypre_ParVectorAxpy(-sum / s->rows_, reinterpret_cast<hypre_ParVector*>(s->par_ones_),
                       reinterpret_cast<hypre_ParVector*>(z));
-  return 0;
+  return err;
 }
 
 HYPRE_Int BoomerAmgPcgSolver::vcycle_setup(HYPRE_Solver self, HYPRE_ParCSRMatrix a,

@@ -1,8 +1,11 @@
 #pragma once
-/// BoomerAMG-preconditioned CG through hypre's IJ/ParCSR interface (algebraic multigrid: it sees
-/// only the matrix, so it copes with what the Struct interface cannot describe, such as rows whose
-/// boxes do not tile a process grid). The same StencilProblem as StructPcgSolver, assembled row
-/// by row from stencil_row. BoomerAMG: Henson and Yang, Appl. Numer. Math. 41 (2002) 155-177.
+/// BoomerAMG-preconditioned CG through hypre's IJ/ParCSR interface. Algebraic multigrid sees the
+/// matrix, not the grid: it coarsens along the strong couplings wherever they are (rows whose
+/// ghost rule changes along a face, fixed rows, thin periodic directions), and it cross-checks
+/// PFMG. The same StencilProblem as StructPcgSolver, assembled row by row from stencil_row.
+/// BoomerAMG: Henson and Yang, Appl. Numer. Math. 41 (2002) 155-177. HMIS coarsening: De Sterck,
+/// Yang and Heys, SIAM J. Matrix Anal. Appl. 27 (2006) 1019-1039. Extended+i interpolation: De
+/// Sterck, Falgout, Nolting and Yang, Numer. Linear Algebra Appl. 15 (2008) 115-139.
 #include <HYPRE.h>  // HYPRE_PARCSR
 #include <HYPRE_IJ_mv.h>
 #include <HYPRE_parcsr_ls.h>
@@ -18,7 +21,8 @@ class BoomerAmgPcgSolver final : public LinearSolver {
   /// `local`: this rank's rows, a sub-box of problem.extent; all ranks' boxes must tile the
   /// extent. Rank r's global rows follow those of ranks 0..r-1, x fastest within a box.
   /// Collective over dec.comm(): the setup (BoomerAMG's hierarchy) happens here.
-  /// @throws InputError when the boxes do not tile problem.extent.
+  /// @throws InputError (on every rank) when the boxes do not tile problem.extent or their rows
+  /// exceed hypre's 32-bit indices.
   BoomerAmgPcgSolver(const Decomposition& dec, const Box& local, StencilProblem problem,
                      SolverOptions options);
   ~BoomerAmgPcgSolver() override;

@@ -8,6 +8,7 @@
 
 #include <cmath>
 
+#include "common/error.hpp"
 #include "fluid/linear_solver.hpp"
 
 namespace urosim::fluid {
@@ -182,6 +183,18 @@ TEST(BoomerAmgSolver, WarmStartFromTheSolution) {
   const auto warm = solver->solve(rhs, p);
   EXPECT_LE(warm.iterations, 1);
   EXPECT_GT(cold_start, warm.iterations);
+}
+
+// Rows missing from every rank's box (rank 0 drops its top layer in z) cannot be numbered: the
+// constructor says so on every rank, so no rank is left waiting in a collective.
+TEST(BoomerAmgSolver, RejectsBoxesThatDoNotTileTheExtent) {
+  const Decomposition dec(MPI_COMM_WORLD, {8, 8, 8}, {false, false, false});
+  StencilProblem problem;
+  problem.extent = {{0, 0, 0}, {8, 8, 8}};
+  problem.ghost = [](int, int, int, int) { return GhostRule::kNeumann; };
+  Box local = dec.local();
+  if (dec.rank() == 0) local.hi[2] -= 1;
+  EXPECT_THROW(make_linear_solver(SolverMethod::kBoomerAmgPcg, dec, local, problem), InputError);
 }
 
 }  // namespace
