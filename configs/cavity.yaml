@@ -3,12 +3,13 @@
 # steady state; ghia_cavity reports the centre-line velocities' largest difference from the
 # published tables, as fractions of the lid speed.
 scene: cavity
-time: {end: 60 s, fluid_dt: auto, steady_tolerance: 1e-7}
+time: {end: 60 s, fluid_dt: auto, steady_tolerance: 1e-6}
 output: {dir: out/cavity, fields_every: 10 s}
 fluid:
   ranks: 1
   density: 1 g/cm3
   viscosity: 0.01 P
+  viscous: crank_nicolson   # the explicit step would be held to a third of this one by viscosity
   grid: {cells: [64, 64, 2], lower: [0, 0, 0], upper: [1 cm, 1 cm, 0.03125 cm]}
   boundaries:
     y_hi: {no_slip: [1 cm/s, 0, 0]}

@@ -5,8 +5,9 @@ add_executable(urosim_integration_tests ${UROSIM_INTEGRATION_TESTS})
 target_include_directories(urosim_integration_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(urosim_integration_tests PRIVATE urosim_solid_lib GTest::gtest GTest::gtest_main)
 target_compile_definitions(urosim_integration_tests PRIVATE
-  UROSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" UROSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
-add_dependencies(urosim_integration_tests solid)
+  UROSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" UROSIM_BINARY_DIR="${PROJECT_BINARY_DIR}"
+  UROSIM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+add_dependencies(urosim_integration_tests solid fluid)
 gtest_discover_tests(urosim_integration_tests TEST_FILTER "-Long*" DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS integration TIMEOUT 600)
 gtest_discover_tests(urosim_integration_tests TEST_FILTER "Long*" DISCOVERY_TIMEOUT 60
@@ -18,3 +19,10 @@ add_test(NAME bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/check_bad_
                                 $<TARGET_FILE:solid> ${CMAKE_CURRENT_SOURCE_DIR}/bad_input
                                 ${PROJECT_BINARY_DIR}/test_out/bad_input)
 set_tests_properties(bad_input PROPERTIES LABELS integration)
+
+# The fluid's bad input: the same check, the fluid under mpirun on 2 ranks.
+add_test(NAME bad_input_fluid
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/check_bad_input.sh
+                 "${MPIEXEC_EXECUTABLE} --oversubscribe --allow-run-as-root -np 2 $<TARGET_FILE:fluid>"
+                 ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_fluid ${PROJECT_BINARY_DIR}/test_out/bad_input_fluid)
+set_tests_properties(bad_input_fluid PROPERTIES LABELS integration)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Every scene here is bad input. Each must make the solid exit with status 2, print one line
-# "solid: error: ..." containing the text of the scene's "# expect:" comment, and leave a
-# summary.yaml with status: failed and that error.
+# Every scene in the directory is bad input. Each must make the executable exit with status 2,
+# print one line "...: error: ..." containing the text of the scene's "# expect:" comment, and
+# leave a summary.yaml with status: failed and that error. The first argument is the command
+# (split on spaces: "mpirun -np 2 fluid" for the fluid).
 set -u
 solid="$1"; dir="$2"; out="$3"
 fail=0; n=0
@@ -10,7 +11,8 @@ for scene in "$dir"/*.yaml; do
   name=$(basename "$scene" .yaml)
   expect=$(sed -n 's/^# expect: //p' "$scene")
   rm -rf "$out/$name"; mkdir -p "$out/$name"
-  "$solid" "$scene" --out "$out/$name" 2> "$out/$name/stderr.txt"
+  # shellcheck disable=SC2086
+  timeout 60 $solid "$scene" --out "$out/$name" > /dev/null 2> "$out/$name/stderr.txt"
   status=$?
   errors=$(grep -c "error:" "$out/$name/stderr.txt")
   line=$(grep "error:" "$out/$name/stderr.txt" | head -1)
