@@ -228,6 +228,7 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
              dec.dims()[2], "), viscous limit ", limits0.viscous, " s");
   }
   MPI_Barrier(comm);
+  const double setup_seconds = wall_now() - t_start;
   summary.set("resolution", "fluid_cells", s.grid.num_cells());
   summary.set("resolution", "fluid_ranks", static_cast<long>(size));
 
@@ -293,7 +294,7 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
   long iterations_total = 0, steps = 0, capped = 0;
   int iterations_max = 0;
   double residual_max = 0, div_scaled_max = 0, dt_min = std::numeric_limits<double>::infinity(),
-         dt_max = 0, pressure_seconds = 0, step_seconds = 0;
+         dt_max = 0, step_seconds = 0;
   bool steady = false;
   long viscous_iterations = 0;
   double viscous_residual_max = 0;
@@ -350,7 +351,6 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
     good.save(ns.state());
     const double t0 = wall_now();
     ns.predict(dt);
-    const double t1 = wall_now();
     last = ns.project();
     if (ns.crank_nicolson()) {
       viscous_iterations += ns.last_viscous_solve().iterations;
@@ -359,7 +359,6 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
     }
     const double t2 = wall_now();
     step_seconds += t2 - t0;
-    pressure_seconds += t2 - t1;  // the projection: mostly the pressure solve
     ++steps;
     iterations_total += last.iterations;
     iterations_max = std::max(iterations_max, last.iterations);
@@ -451,12 +450,17 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
   summary.set("time_step", "convective_limit_at_end", lim.convective);
   summary.set("time_step", "viscous_limit", lim.viscous);
   summary.set("cost", "seconds_per_step", steps > 0 ? step_seconds / steps : 0.0);
-  summary.set("cost", "projection_share", step_seconds > 0 ? pressure_seconds / step_seconds : 0.0);
-  summary.set("cost", "ns_per_cell_step",
-              steps > 0
-                  ? 1e9 * step_seconds * size / (steps * static_cast<double>(s.grid.num_cells()))
-                  : 0.0);
-  summary.set("cost", "setup_seconds", t_start > 0 ? 0.0 : 0.0);
+  for (const char* part : {"predict", "viscous_solve", "pressure_solve", "correct"})
+    summary.set("cost", cat(part, "_seconds_per_step"),
+                steps > 0 ? ns.timers().total(part) / steps : 0.0);
+  // ns per cell and step, per rank: the step without the pressure solve, and the solve alone.
+  const double cell_steps = steps > 0 ? steps * static_cast<double>(s.grid.num_cells()) / size : 1;
+  summary.set("cost", "ns_per_cell_step_without_pressure",
+              1e9 * (step_seconds - ns.timers().total("pressure_solve")) / cell_steps);
+  summary.set("cost", "ns_per_cell_step_pressure",
+              1e9 * ns.timers().total("pressure_solve") / cell_steps);
+  summary.set("cost", "ns_per_cell_step", 1e9 * step_seconds / cell_steps);
+  summary.set("cost", "setup_seconds", setup_seconds);
   summary.set("files", "fields", std::string("fields.xdmf"));
   summary.set("files", "series", std::string("series.csv"));
   if (!s.probes.empty()) summary.set("files", "probes", std::string("probes.csv"));

@@ -129,6 +129,7 @@ void NavierStokes::compute_h(int c, CellField& h, CellField* half_viscous) const
 
 void NavierStokes::predict(double dt) {
   UROSIM_ASSERT(dt > 0);
+  const double t0 = wall_now();
   const double r = state_.dt_prev > 0 ? dt / state_.dt_prev : 0.0;
   dt_ = dt;
   beta_ = 1 + r / 2;
@@ -161,10 +162,14 @@ void NavierStokes::predict(double dt) {
     });
   }
   std::swap(state_.h_prev, h_now_);
+  const double t1 = wall_now();
   if (cn)
     for (int c = 0; c < 3; ++c)
       viscous_solve(c, dt);
+  const double t2 = wall_now();
   bc_.set_fixed(state_.u, dec_);
+  timers_.add("predict", t1 - t0 + wall_now() - t2);
+  timers_.add("viscous_solve", t2 - t1);
 }
 
 // (alpha - Lap_h) u* = alpha R for component c: the walls' velocities enter as Dirichlet ghosts
@@ -243,6 +248,7 @@ void NavierStokes::viscous_solve(int c, double dt) {
 }
 
 SolveResult NavierStokes::project() {
+  const double t0 = wall_now();
   auto& u = state_.u;
   for (auto& c : u)
     exchange_ghosts(c, dec_);
@@ -270,7 +276,9 @@ SolveResult NavierStokes::project() {
     }
   }
   CellField& solved = cn ? increment_ : state_.p;
+  const double t1 = wall_now();
   const SolveResult result = poisson_->solve(rhs_, solved);
+  const double t2 = wall_now();
   bc_.apply_pressure(solved, dec_, /*increment=*/cn);
   const double rho = props_.density;
   for (int c = 0; c < 3; ++c) {
@@ -292,6 +300,8 @@ SolveResult NavierStokes::project() {
   state_.time += dt_;
   state_.step += 1;
   state_.dt_prev = dt_;
+  timers_.add("pressure_solve", t2 - t1);
+  timers_.add("correct", t1 - t0 + wall_now() - t2);
   return result;
 }
 

@@ -22,6 +22,7 @@
 #include <array>
 #include <memory>
 
+#include "common/log.hpp"
 #include "fluid/boundary_conditions.hpp"
 #include "fluid/cell_field.hpp"
 #include "fluid/grid.hpp"
@@ -76,6 +77,9 @@ class NavierStokes {
   /// Collective. Under Crank-Nicolson the viscous limit is infinite.
   StepLimits limits() const;
   bool crank_nicolson() const { return options_.crank_nicolson; }
+  /// Wall time by part: predict (H, AB2, boundaries), viscous_solve (Crank-Nicolson),
+  /// pressure_solve (hypre), correct (the rest of the projection).
+  const Timers& timers() const { return timers_; }
   /// The last Helmholtz solve's iterations and residual (Crank-Nicolson).
   const SolveResult& last_viscous_solve() const { return last_viscous_; }
 
@@ -112,6 +116,7 @@ class NavierStokes {
   std::array<std::unique_ptr<LinearSolver>, 3> helmholtz_;
   double helmholtz_dt_ = 0;
   SolveResult last_viscous_;
+  Timers timers_;
   double dt_ = 0, beta_ = 1;
   double boundary_rate_ = 0;  // the largest |v_d| / h_d of a wall or an inflow, 1/s
 };
