@@ -12,49 +12,54 @@ namespace urosim::fluid {
 
 namespace {
 
-// The global row of any cell. IJ wants each rank's rows contiguous, so rank r's box is numbered
-// after ranks 0..r-1's (x fastest within it); a neighbour's row needs the box that holds it, and
-// only a gather tells a rank the others' boxes (`local` need not be the decomposition's box).
+// The global row of any cell. IJ wants each rank's rows contiguous, so rank r's boxes are
+// numbered after ranks 0..r-1's (box by box, x fastest within one); a neighbour's row needs the
+// box that holds it, and only a gather tells a rank the others' boxes.
 class RowNumbering {
  public:
-  RowNumbering(const Box& local, MPI_Comm comm) {
+  RowNumbering(const std::vector<Box>& local, MPI_Comm comm) {
     int size = 0;
     MPI_Comm_size(comm, &size);
-    const std::array<int, 6> mine{local.lo[0], local.lo[1], local.lo[2],
-                                  local.hi[0], local.hi[1], local.hi[2]};
-    std::vector<int> all(6 * static_cast<std::size_t>(size));
-    MPI_Allgather(mine.data(), 6, MPI_INT, all.data(), 6, MPI_INT, comm);
-    boxes_.resize(size);
-    offsets_.assign(size + 1, 0);
+    std::vector<int> mine;
+    for (const Box& b : local)
+      mine.insert(mine.end(), {b.lo[0], b.lo[1], b.lo[2], b.hi[0], b.hi[1], b.hi[2]});
+    const int count = static_cast<int>(mine.size());
+    std::vector<int> counts(size), displs(size + 1, 0);
+    MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
+    for (int r = 0; r < size; ++r)
+      displs[r + 1] = displs[r] + counts[r];
+    std::vector<int> all(displs[size]);
+    MPI_Allgatherv(mine.data(), count, MPI_INT, all.data(), counts.data(), displs.data(), MPI_INT,
+                   comm);
+    rank_first_.assign(size + 1, 0);
+    offsets_.assign(1, 0);
     for (int r = 0; r < size; ++r) {
-      for (int d = 0; d < 3; ++d) {
-        boxes_[r].lo[d] = all[6 * r + d];
-        boxes_[r].hi[d] = all[6 * r + 3 + d];
+      for (int at = displs[r]; at < displs[r + 1]; at += 6) {
+        Box b;
+        for (int d = 0; d < 3; ++d) {
+          b.lo[d] = all[at + d];
+          b.hi[d] = all[at + 3 + d];
+        }
+        boxes_.push_back(b);
+        offsets_.push_back(offsets_.back() + (b.empty() ? 0 : b.num_cells()));
       }
-      offsets_[r + 1] = offsets_[r] + (boxes_[r].empty() ? 0 : boxes_[r].num_cells());
+      rank_first_[r + 1] = offsets_.back();
     }
   }
 
-  const std::vector<Box>& boxes() const { return boxes_; }
-  long first(int rank) const { return offsets_[rank]; }
+  long first(int rank) const { return rank_first_[rank]; }
   long total() const { return offsets_.back(); }
 
-  /// Whether the boxes tile `extent`: inside it, disjoint, and as many cells. The same answer on
-  /// every rank (all hold the same boxes), so a check on it is collective-safe.
-  bool tiles(const Box& extent) const {
-    if (total() != extent.num_cells()) return false;
+  /// Whether the boxes lie inside `extent` and are disjoint. The same answer on every rank
+  /// (all hold the same boxes), so a check on it is collective-safe.
+  bool disjoint_inside(const Box& extent) const {
     for (std::size_t r = 0; r < boxes_.size(); ++r) {
       const Box& b = boxes_[r];
       if (b.empty()) continue;
       for (int d = 0; d < 3; ++d)
         if (b.lo[d] < extent.lo[d] || b.hi[d] > extent.hi[d]) return false;
-      for (std::size_t q = r + 1; q < boxes_.size(); ++q) {
-        const Box& c = boxes_[q];
-        bool apart = c.empty();
-        for (int d = 0; d < 3; ++d)
-          apart = apart || c.hi[d] <= b.lo[d] || b.hi[d] <= c.lo[d];
-        if (!apart) return false;
-      }
+      for (std::size_t q = r + 1; q < boxes_.size(); ++q)
+        if (!intersect(b, boxes_[q]).empty()) return false;
     }
     return true;
   }
@@ -77,7 +82,7 @@ class RowNumbering {
 
  private:
   std::vector<Box> boxes_;
-  std::vector<long> offsets_;
+  std::vector<long> offsets_, rank_first_;
   std::size_t hint_ = 0;
 };
 
@@ -93,14 +98,15 @@ std::array<int, 3> neighbour(const Box& extent, int d, int side, int i, int j, i
 
 }  // namespace
 
-BoomerAmgPcgSolver::BoomerAmgPcgSolver(const Decomposition& dec, const Box& local,
+BoomerAmgPcgSolver::BoomerAmgPcgSolver(const Decomposition& dec, const std::vector<Box>& local,
                                        StencilProblem problem, SolverOptions options)
     : comm_(dec.comm()), local_(local) {
-  rows_ = static_cast<double>(problem.extent.num_cells());
+  check_rows(problem, local, comm_);
   singular_ = is_singular(problem, dec.periodic(), local, comm_);
   RowNumbering numbering(local, comm_);
-  UROSIM_CHECK(numbering.tiles(problem.extent),
-               "fluid linear solver: the ranks' boxes do not tile the extent (each cell of it on "
+  rows_ = static_cast<double>(numbering.total());
+  UROSIM_CHECK(numbering.disjoint_inside(problem.extent),
+               "fluid linear solver: the ranks' boxes overlap or leave the extent (each row on "
                "exactly one rank); pass each rank its own part of it as `local`");
   UROSIM_CHECK(numbering.total() <= std::numeric_limits<HYPRE_BigInt>::max(),
                "fluid linear solver: ", numbering.total(),
@@ -119,38 +125,41 @@ BoomerAmgPcgSolver::BoomerAmgPcgSolver(const Decomposition& dec, const Box& loca
   std::vector<HYPRE_Int> ncols, diag_sizes, offd_sizes;
   std::vector<HYPRE_BigInt> cols;
   std::vector<double> values;
-  const std::size_t n = local.empty() ? 0 : static_cast<std::size_t>(local.num_cells());
+  std::size_t n = 0;
+  for (const Box& box : local)
+    n += box.empty() ? 0 : static_cast<std::size_t>(box.num_cells());
   indices_.reserve(n);
   ncols.reserve(n);
   cols.reserve(7 * n);
   values.reserve(7 * n);
-  for_each_cell(local, [&](int i, int j, int k) {
-    const HYPRE_BigInt self = numbering.row(i, j, k);
-    const StencilRow row = stencil_row(problem, dec.periodic(), i, j, k);
-    const std::size_t start = cols.size();
-    cols.push_back(self);
-    values.push_back(row.diagonal);
-    for (int e = 0; e < 6; ++e) {
-      if (row.off[e] == 0) continue;
-      const auto nb = neighbour(problem.extent, e / 2, e % 2, i, j, k);
-      const HYPRE_BigInt c = numbering.row(nb[0], nb[1], nb[2]);
-      std::size_t at = start;
-      while (at < cols.size() && cols[at] != c)
-        ++at;
-      if (at == cols.size()) {
-        cols.push_back(c);
-        values.push_back(0);
+  for (const Box& box : local)
+    for_each_cell(box, [&](int i, int j, int k) {
+      const HYPRE_BigInt self = numbering.row(i, j, k);
+      const StencilRow row = stencil_row(problem, dec.periodic(), i, j, k);
+      const std::size_t start = cols.size();
+      cols.push_back(self);
+      values.push_back(row.diagonal);
+      for (int e = 0; e < 6; ++e) {
+        if (row.off[e] == 0) continue;
+        const auto nb = neighbour(problem.extent, e / 2, e % 2, i, j, k);
+        const HYPRE_BigInt c = numbering.row(nb[0], nb[1], nb[2]);
+        std::size_t at = start;
+        while (at < cols.size() && cols[at] != c)
+          ++at;
+        if (at == cols.size()) {
+          cols.push_back(c);
+          values.push_back(0);
+        }
+        values[at] += row.off[e];
       }
-      values[at] += row.off[e];
-    }
-    indices_.push_back(self);
-    ncols.push_back(static_cast<HYPRE_Int>(cols.size() - start));
-    HYPRE_Int in_diag = 0;
-    for (std::size_t at = start; at < cols.size(); ++at)
-      in_diag += cols[at] >= lower && cols[at] <= upper;
-    diag_sizes.push_back(in_diag);
-    offd_sizes.push_back(ncols.back() - in_diag);
-  });
+      indices_.push_back(self);
+      ncols.push_back(static_cast<HYPRE_Int>(cols.size() - start));
+      HYPRE_Int in_diag = 0;
+      for (std::size_t at = start; at < cols.size(); ++at)
+        in_diag += cols[at] >= lower && cols[at] <= upper;
+      diag_sizes.push_back(in_diag);
+      offd_sizes.push_back(ncols.back() - in_diag);
+    });
 
   HYPRE_IJMatrixCreate(comm_, lower, upper, lower, upper, &a_);
   HYPRE_IJMatrixSetObjectType(a_, HYPRE_PARCSR);
@@ -198,7 +207,10 @@ BoomerAmgPcgSolver::BoomerAmgPcgSolver(const Decomposition& dec, const Box& loca
   HYPRE_ParCSRPCGSetMaxIter(pcg_, options.max_iterations);
   HYPRE_ParCSRPCGSetTwoNorm(pcg_, 1);
   HYPRE_ParCSRPCGSetPrintLevel(pcg_, 0);
-  if (singular_) {
+  if (shifted_condition(problem) < kDiagonalEnough) {
+    // A well-conditioned Helmholtz system: diagonal scaling, no hierarchy to build or cycle.
+    HYPRE_ParCSRPCGSetPrecond(pcg_, HYPRE_ParCSRDiagScale, HYPRE_ParCSRDiagScaleSetup, nullptr);
+  } else if (singular_) {
     // The V-cycle of a singular matrix (its coarse levels nearly singular too) returns some
     // constant along with the correction; the matrix does not see it, so CG cannot control it,
     // and once it dwarfs the rest in x the residual climbs (64^3 all-Neumann, 2 ranks, threshold
@@ -245,10 +257,14 @@ BoomerAmgPcgSolver::~BoomerAmgPcgSolver() {
   if (a_) HYPRE_IJMatrixDestroy(a_);
 }
 
-SolveResult BoomerAmgPcgSolver::solve(const CellField& b, CellField& x) {
-  pack(b, local_, b_buf_);
-  if (singular_) remove_mean(b_buf_, rows_, comm_);
-  pack(x, local_, x_buf_);
+SolveResult BoomerAmgPcgSolver::solve(PatchField& b, PatchField& x) {
+  b_buf_.clear();
+  x_buf_.clear();
+  for (std::size_t p = 0; p < local_.size(); ++p) {
+    pack_append(b[p], local_[p], b_buf_);
+    pack_append(x[p], local_[p], x_buf_);
+  }
+  if (singular_) remove_mean(b_buf_, comm_);
   const auto n = static_cast<HYPRE_Int>(indices_.size());
   HYPRE_IJVectorSetValues(b_, n, indices_.data(), b_buf_.data());
   HYPRE_IJVectorSetValues(x_, n, indices_.data(), x_buf_.data());
@@ -263,9 +279,10 @@ SolveResult BoomerAmgPcgSolver::solve(const CellField& b, CellField& x) {
   HYPRE_ParCSRPCGGetFinalRelativeResidualNorm(pcg_, &r.relative_residual);
 
   HYPRE_IJVectorGetValues(x_, n, indices_.data(), x_buf_.data());
-  if (singular_) remove_mean(x_buf_, rows_, comm_);
-  std::size_t m = 0;
-  for_each_cell(local_, [&](int i, int j, int k) { x(i, j, k) = x_buf_[m++]; });
+  if (singular_) remove_mean(x_buf_, comm_);
+  std::size_t at = 0;
+  for (std::size_t p = 0; p < local_.size(); ++p)
+    at = unpack(x[p], local_[p], x_buf_, at);
   return r;
 }
 

@@ -18,18 +18,18 @@ namespace urosim::fluid {
 
 class BoomerAmgPcgSolver final : public LinearSolver {
  public:
-  /// `local`: this rank's rows, a sub-box of problem.extent; all ranks' boxes must tile the
-  /// extent. Rank r's global rows follow those of ranks 0..r-1, x fastest within a box.
+  /// `local`: this rank's rows, boxes inside problem.extent; no two ranks' boxes may overlap.
+  /// Rank r's global rows follow those of ranks 0..r-1, box by box, x fastest within one.
   /// Collective over dec.comm(): the setup (BoomerAMG's hierarchy) happens here.
-  /// @throws InputError (on every rank) when the boxes do not tile problem.extent or their rows
-  /// exceed hypre's 32-bit indices.
-  BoomerAmgPcgSolver(const Decomposition& dec, const Box& local, StencilProblem problem,
-                     SolverOptions options);
+  /// @throws InputError (on every rank) when the boxes overlap or leave problem.extent or their
+  /// rows exceed hypre's 32-bit indices.
+  BoomerAmgPcgSolver(const Decomposition& dec, const std::vector<Box>& local,
+                     StencilProblem problem, SolverOptions options);
   ~BoomerAmgPcgSolver() override;
   BoomerAmgPcgSolver(const BoomerAmgPcgSolver&) = delete;
   BoomerAmgPcgSolver& operator=(const BoomerAmgPcgSolver&) = delete;
 
-  SolveResult solve(const CellField& b, CellField& x) override;
+  SolveResult solve(PatchField& b, PatchField& x) override;
   bool singular() const override { return singular_; }
 
  private:
@@ -41,7 +41,7 @@ class BoomerAmgPcgSolver final : public LinearSolver {
                                 HYPRE_ParVector z);
 
   MPI_Comm comm_;
-  Box local_;
+  std::vector<Box> local_;
   double rows_ = 0;
   bool singular_ = true;
   std::vector<HYPRE_BigInt> indices_;  ///< this rank's global rows, in local_'s cell order

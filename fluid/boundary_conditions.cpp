@@ -102,73 +102,90 @@ double BoundaryConditions::normal_velocity(int f, const BoundaryEntry& e, int i,
   return v;
 }
 
-void BoundaryConditions::set_fixed(std::array<CellField, 3>& u, const Decomposition& dec) const {
+namespace {
+
+// The ghost slab of width g beyond side `side` of direction d of a field's patch box b (cells,
+// or faces of a tangential component), spanning the grown box in the other directions.
+Box ghost_slab(const CellField& f, int d, int side) {
+  Box slab = f.grown();
+  const int g = f.ghosts();
+  slab.lo[d] = side == 0 ? f.box().lo[d] - g : f.box().hi[d];
+  slab.hi[d] = slab.lo[d] + g;
+  return slab;
+}
+
+}  // namespace
+
+void BoundaryConditions::set_fixed(std::array<PatchField, 3>& u, const Decomposition& dec) const {
   for (int d = 0; d < 3; ++d) {
-    if (grid_.periodic[d]) continue;
     const auto t = tangential(d);
-    for (int side = 0; side < 2; ++side) {
-      if (side == 0 ? !dec.at_lower(d) : !dec.at_upper(d)) continue;
-      const int f = 2 * d + side;
-      CellField& field = u[d];
-      Box face = field.box();
-      face.lo[d] = side == 0 ? 0 : grid_.cells[d];
-      face.hi[d] = face.lo[d] + 1;
-      for_each_cell(face, [&](int i, int j, int k) {
-        const std::array<int, 3> idx{i, j, k};
-        const BoundaryEntry& e = at(f, idx[t[0]], idx[t[1]]);
-        if (e.type != BcType::kPressure) field(i, j, k) = normal_velocity(f, e, i, j, k);
-      });
+    for (CellField& field : u[d]) {
+      const Box& b = field.box();
+      for (int side = 0; side < 2; ++side) {
+        // The patch's boundary face in d: its lower face, or the extra upper face its box holds.
+        const int face = side == 0 ? b.lo[d] : b.hi[d] - 1;
+        std::array<int, 3> probe = b.lo;
+        probe[d] = side == 0 ? face - 1 : face;
+        if (dec.active(probe[0], probe[1], probe[2])) continue;
+        const bool grid_face =
+            !grid_.periodic[d] && (side == 0 ? face == 0 : face == grid_.cells[d]);
+        Box plane = b;
+        plane.lo[d] = face;
+        plane.hi[d] = face + 1;
+        for_each_cell(plane, [&](int i, int j, int k) {
+          if (!grid_face) {  // next to a removed block: free slip
+            field(i, j, k) = 0.0;
+            return;
+          }
+          const std::array<int, 3> idx{i, j, k};
+          const BoundaryEntry& e = at(2 * d + side, idx[t[0]], idx[t[1]]);
+          if (e.type != BcType::kPressure)
+            field(i, j, k) = normal_velocity(2 * d + side, e, i, j, k);
+        });
+      }
     }
   }
 }
 
-void BoundaryConditions::apply(std::array<CellField, 3>& u, const Decomposition& dec) const {
-  set_fixed(u, dec);
-  for (auto& c : u)
-    exchange_ghosts(c, dec);
+void BoundaryConditions::fill_ghosts(std::array<PatchField, 3>& u, const Decomposition& dec) const {
   for (int d = 0; d < 3; ++d) {
-    if (grid_.periodic[d]) continue;
     const auto t = tangential(d);
-    const int n = grid_.cells[d];
-    for (int side = 0; side < 2; ++side) {
-      if (side == 0 ? !dec.at_lower(d) : !dec.at_upper(d)) continue;
-      const int f = 2 * d + side;
-      for (int c = 0; c < 3; ++c) {
-        CellField& field = u[c];
-        const int g = field.ghosts();
-        Box slab = field.grown();
-        if (c == d) {
-          // Beyond the face of the normal component: zero gradient (it only feeds the
-          // momentum of a pressure face, whose value is an unknown).
-          const int face = side == 0 ? 0 : n;
-          slab.lo[d] = side == 0 ? -g : n + 1;
-          slab.hi[d] = slab.lo[d] + g;
-          for_each_cell(slab, [&](int i, int j, int k) {
-            std::array<int, 3> m{i, j, k};
-            m[d] = face;
-            field(i, j, k) = field(m[0], m[1], m[2]);
-          });
-          continue;
-        }
-        slab.lo[d] = side == 0 ? -g : n;
-        slab.hi[d] = slab.lo[d] + g;
-        for_each_cell(slab, [&](int i, int j, int k) {
-          std::array<int, 3> m{i, j, k};
-          m[d] = side == 0 ? -1 - m[d] : 2 * n - 1 - m[d];
-          const BoundaryEntry& e = at(f, m[t[0]], m[t[1]]);
-          const double inside = field(m[0], m[1], m[2]);
-          double& ghost = field(i, j, k);
-          switch (e.type) {
-            case BcType::kNoSlip:
-            case BcType::kVelocity:
-              ghost = 2 * e.velocity[c] - inside;
-              break;
-            default:
-              ghost = inside;
+    for (int c = 0; c < 3; ++c)
+      for (CellField& field : u[c]) {
+        const Box& b = field.box();
+        for (int side = 0; side < 2; ++side) {
+          const Box slab = ghost_slab(field, d, side);
+          if (c == d) {
+            // Beyond the boundary face of the normal component: zero gradient (it feeds only
+            // the momentum of a pressure face, whose value is an unknown).
+            const int face = side == 0 ? b.lo[d] : b.hi[d] - 1;
+            for_each_cell(slab, [&](int i, int j, int k) {
+              if (dec.face_exists(d, i, j, k)) return;
+              std::array<int, 3> m{i, j, k};
+              m[d] = face;
+              field(i, j, k) = field(m[0], m[1], m[2]);
+            });
+            continue;
           }
-        });
+          for_each_cell(slab, [&](int i, int j, int k) {
+            if (dec.face_exists(c, i, j, k)) return;  // a patch's: exchanged
+            std::array<int, 3> m{i, j, k};
+            m[d] = side == 0 ? 2 * b.lo[d] - 1 - m[d] : 2 * b.hi[d] - 1 - m[d];
+            const double inside = field(m[0], m[1], m[2]);
+            double& ghost = field(i, j, k);
+            const bool grid_face =
+                !grid_.periodic[d] && (side == 0 ? b.lo[d] == 0 : b.hi[d] == grid_.cells[d]);
+            if (!grid_face) {  // a removed block: free slip
+              ghost = inside;
+              return;
+            }
+            const BoundaryEntry& e = at(2 * d + side, m[t[0]], m[t[1]]);
+            ghost = e.type == BcType::kNoSlip || e.type == BcType::kVelocity
+                        ? 2 * e.velocity[c] - inside
+                        : inside;
+          });
+        }
       }
-    }
   }
 }
 
@@ -179,27 +196,29 @@ GhostRule BoundaryConditions::pressure_rule(int f, int i, int j, int k) const {
                                                                : GhostRule::kNeumann;
 }
 
-void BoundaryConditions::apply_pressure(CellField& p, const Decomposition& dec,
-                                        bool increment) const {
-  exchange_ghosts(p, dec);
+void BoundaryConditions::fill_pressure_ghosts(PatchField& p, const Decomposition& dec,
+                                              bool increment) const {
   for (int d = 0; d < 3; ++d) {
-    if (grid_.periodic[d]) continue;
     const auto t = tangential(d);
-    const int n = grid_.cells[d];
-    for (int side = 0; side < 2; ++side) {
-      if (side == 0 ? !dec.at_lower(d) : !dec.at_upper(d)) continue;
-      const int f = 2 * d + side, g = p.ghosts();
-      Box slab = p.grown();
-      slab.lo[d] = side == 0 ? -g : n;
-      slab.hi[d] = slab.lo[d] + g;
-      for_each_cell(slab, [&](int i, int j, int k) {
-        std::array<int, 3> m{i, j, k};
-        m[d] = side == 0 ? -1 - m[d] : 2 * n - 1 - m[d];
-        const BoundaryEntry& e = at(f, m[t[0]], m[t[1]]);
-        const double inside = p(m[0], m[1], m[2]);
-        const double pb = increment ? 0.0 : e.pressure;
-        p(i, j, k) = e.type == BcType::kPressure ? 2 * pb - inside : inside;
-      });
+    for (CellField& field : p) {
+      const Box& b = field.box();
+      for (int side = 0; side < 2; ++side) {
+        const bool grid_face =
+            !grid_.periodic[d] && (side == 0 ? b.lo[d] == 0 : b.hi[d] == grid_.cells[d]);
+        for_each_cell(ghost_slab(field, d, side), [&](int i, int j, int k) {
+          if (dec.active(i, j, k)) return;
+          std::array<int, 3> m{i, j, k};
+          m[d] = side == 0 ? 2 * b.lo[d] - 1 - m[d] : 2 * b.hi[d] - 1 - m[d];
+          const double inside = field(m[0], m[1], m[2]);
+          if (!grid_face) {  // a removed block: zero normal gradient
+            field(i, j, k) = inside;
+            return;
+          }
+          const BoundaryEntry& e = at(2 * d + side, m[t[0]], m[t[1]]);
+          const double pb = increment ? 0.0 : e.pressure;
+          field(i, j, k) = e.type == BcType::kPressure ? 2 * pb - inside : inside;
+        });
+      }
     }
   }
 }

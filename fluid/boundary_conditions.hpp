@@ -70,19 +70,20 @@ class BoundaryConditions {
   bool has(int f, BcType type) const;
   bool has(BcType type) const;
 
-  /// Sets the normal velocity on the faces where it is given (walls, inflow), then exchanges the
-  /// ghosts between ranks and fills those beyond the grid's faces. Collective.
-  void apply(std::array<CellField, 3>& u, const Decomposition& dec) const;
-  /// Sets only the given normal velocities (this rank's faces).
-  void set_fixed(std::array<CellField, 3>& u, const Decomposition& dec) const;
+  /// Sets the normal velocity on the boundary faces of this rank's patches where it is given:
+  /// walls and inflows on the grid's faces, zero on faces to removed blocks (free slip).
+  void set_fixed(std::array<PatchField, 3>& u, const Decomposition& dec) const;
+  /// Fills the ghosts that no patch owns (after the exchange between patches): beyond the
+  /// grid's faces by the face's condition, beyond removed blocks by free slip.
+  void fill_ghosts(std::array<PatchField, 3>& u, const Decomposition& dec) const;
   /// Whether the normal velocity at boundary face f, tangential cell (a, b) is given.
   bool fixed(int f, int a, int b) const { return at(f, a, b).type != BcType::kPressure; }
 
   /// The pressure's ghost rule at face f next to cell (i, j, k): Dirichlet on pressure parts.
   GhostRule pressure_rule(int f, int i, int j, int k) const;
-  /// Fills p's ghosts beyond the grid's faces: 2 p_b - p on pressure parts, p elsewhere (after
-  /// an exchange between ranks); an increment has p_b = 0. Collective.
-  void apply_pressure(CellField& p, const Decomposition& dec, bool increment = false) const;
+  /// Fills p's unowned ghosts (after the exchange): 2 p_b - p on pressure parts of the grid's
+  /// faces, p elsewhere (walls, removed blocks); an increment has p_b = 0.
+  void fill_pressure_ghosts(PatchField& p, const Decomposition& dec, bool increment = false) const;
 
   const Grid& grid() const { return grid_; }
 

@@ -29,3 +29,23 @@ void for_each_cell(const Box& b, F&& f) {
 }
 
 }  // namespace urosim::fluid
+
+namespace urosim::fluid {
+
+/// The cells two boxes share (empty when they do not meet).
+inline Box intersect(const Box& a, const Box& b) {
+  Box c;
+  for (int d = 0; d < 3; ++d) {
+    c.lo[d] = a.lo[d] > b.lo[d] ? a.lo[d] : b.lo[d];
+    c.hi[d] = a.hi[d] < b.hi[d] ? a.hi[d] : b.hi[d];
+  }
+  return c;
+}
+
+/// The box moved by s cells.
+inline Box shifted(const Box& b, const std::array<int, 3>& s) {
+  return {{b.lo[0] + s[0], b.lo[1] + s[1], b.lo[2] + s[2]},
+          {b.hi[0] + s[0], b.hi[1] + s[1], b.hi[2] + s[2]}};
+}
+
+}  // namespace urosim::fluid

@@ -8,8 +8,6 @@
 
 namespace urosim::fluid {
 
-class Decomposition;
-
 class CellField {
  public:
   CellField(const Box& box, int ghosts)
@@ -38,11 +36,45 @@ class CellField {
 
 /// Copies the cells of b (inside f's grown box) into buf, x fastest (hypre's box order too).
 void pack(const CellField& f, const Box& b, std::vector<double>& buf);
+/// Appends the cells of b to buf, x fastest.
+void pack_append(const CellField& f, const Box& b, std::vector<double>& buf);
+/// Writes the cells of b from buf starting at `at`; returns the position after them.
+std::size_t unpack(CellField& f, const Box& b, const std::vector<double>& buf, std::size_t at);
 
-/// Fills the ghost layers that lie inside the grid (or across a periodic face) from the ranks
-/// that own those cells. Directions go x, y, z, each slab spanning the grown box in the other two,
-/// so edges and corners arrive too. Ghosts beyond a non-periodic face are left to the boundary
-/// conditions. Collective over the decomposition's communicator.
-void exchange_ghosts(CellField& field, const Decomposition& decomposition);
+/// One CellField per patch of this rank (AMReX's MultiFab): a field on the whole domain.
+class PatchField {
+ public:
+  PatchField() = default;
+  PatchField(const std::vector<Box>& boxes, int ghosts) {
+    patches_.reserve(boxes.size());
+    for (const Box& b : boxes)
+      patches_.emplace_back(b, ghosts);
+  }
+  std::size_t size() const { return patches_.size(); }
+  CellField& operator[](std::size_t p) { return patches_[p]; }
+  const CellField& operator[](std::size_t p) const { return patches_[p]; }
+  auto begin() { return patches_.begin(); }
+  auto end() { return patches_.end(); }
+  auto begin() const { return patches_.begin(); }
+  auto end() const { return patches_.end(); }
+  int ghosts() const { return patches_.empty() ? 0 : patches_.front().ghosts(); }
+
+ private:
+  std::vector<CellField> patches_;
+};
+
+/// Calls f(i, j, k, value) for every cell of every patch of the field.
+template <typename F>
+void for_each_value(const PatchField& field, F&& f) {
+  for (const CellField& c : field)
+    for_each_cell(c.box(), [&](int i, int j, int k) { f(i, j, k, c(i, j, k)); });
+}
+
+/// Sets every cell of every patch to f(i, j, k).
+template <typename F>
+void assign(PatchField& field, F&& f) {
+  for (CellField& c : field)
+    for_each_cell(c.box(), [&](int i, int j, int k) { c(i, j, k) = f(i, j, k); });
+}
 
 }  // namespace urosim::fluid

@@ -38,29 +38,36 @@ std::string extent_text(const std::array<int, 3>& e) {
   return cat(e[0], " x ", e[1], " x ", e[2]);
 }
 
-/// The boxes of all ranks must tile each field's extent: every box inside it and the cell counts
-/// summing to it (overlapping writes would make a collective write's result undefined). Checked
-/// on every rank together, so a wrong box on one rank throws on all.
+/// The patches of all ranks must lie inside each field's extent and hold no more cells than it
+/// (a reduced domain holds fewer; the patches never overlap by construction). Checked on every
+/// rank together, so a wrong box on one rank throws on all.
 void check_fields(const char* where, const std::vector<CheckpointField>& fields, MPI_Comm comm) {
   std::string error;
   std::set<std::string> seen;
   std::vector<long> mine, total(fields.size(), 0);
   for (const auto& f : fields) {
-    mine.push_back(f.field != nullptr ? f.field->box().num_cells() : 0);
+    long cells = 0;
+    if (f.field != nullptr)
+      for (const CellField& c : *f.field)
+        cells += c.box().empty() ? 0 : c.box().num_cells();
+    mine.push_back(cells);
     if (!error.empty()) continue;
     if (f.name.empty() || f.name.find('/') != std::string::npos)
       error = cat(where, ": field name '", f.name, "' must be non-empty, without '/'");
     else if (!seen.insert(f.name).second)
       error = cat(where, ": field '", f.name, "' given twice");
     else if (f.field == nullptr)
-      error = cat(where, ": field '", f.name, "' has no CellField");
+      error = cat(where, ": field '", f.name, "' has no PatchField");
     else
-      for (int d = 0; d < 3; ++d) {
-        const Box& b = f.field->box();
-        if (f.global_extent[d] < 1 || (!b.empty() && (b.lo[d] < 0 || b.hi[d] > f.global_extent[d])))
-          error = cat(where, ": field '", f.name, "': this rank's box is outside its extent ",
-                      extent_text(f.global_extent));
-      }
+      for (const CellField& c : *f.field)
+        for (int d = 0; d < 3; ++d) {
+          const Box& b = c.box();
+          if (f.global_extent[d] < 1 ||
+              (!b.empty() && (b.lo[d] < 0 || b.hi[d] > f.global_extent[d])))
+            error =
+                cat(where, ": field '", f.name, "': a patch of this rank is outside its extent ",
+                    extent_text(f.global_extent));
+        }
   }
   int bad = error.empty() ? 0 : 1, any = 0;
   MPI_Allreduce(&bad, &any, 1, MPI_INT, MPI_MAX, comm);
@@ -69,11 +76,18 @@ void check_fields(const char* where, const std::vector<CheckpointField>& fields,
   MPI_Allreduce(mine.data(), total.data(), static_cast<int>(mine.size()), MPI_LONG, MPI_SUM, comm);
   for (std::size_t n = 0; n < fields.size(); ++n) {
     const auto& e = fields[n].global_extent;
-    if (total[n] != static_cast<long>(e[0]) * e[1] * e[2])
-      throw std::logic_error(cat(where, ": the ranks' boxes of field '", fields[n].name, "' hold ",
-                                 total[n], " cells, its extent ", extent_text(e), " has ",
-                                 static_cast<long>(e[0]) * e[1] * e[2]));
+    if (total[n] > static_cast<long>(e[0]) * e[1] * e[2])
+      throw std::logic_error(cat(where, ": the ranks' patches of field '", fields[n].name,
+                                 "' hold ", total[n], " cells, more than its extent ",
+                                 extent_text(e), " has"));
   }
+}
+
+/// The most patches any rank holds of a field: each rank joins that many collective transfers.
+int transfer_calls(const PatchField& f, MPI_Comm comm) {
+  int mine = static_cast<int>(f.size()), most = 0;
+  MPI_Allreduce(&mine, &most, 1, MPI_INT, MPI_MAX, comm);
+  return most;
 }
 
 /// Selects box b of a (nz, ny, nx) file space, and makes the matching contiguous memory space; a
@@ -171,12 +185,18 @@ void write_checkpoint(const std::filesystem::path& file, const Decomposition& de
         H5Handle set(H5Dcreate2(group.get(), f.name.c_str(), H5T_IEEE_F64LE, space.get(),
                                 H5P_DEFAULT, create.get(), H5P_DEFAULT),
                      H5Dclose, cat("creating dataset ", f.name));
-        H5Handle memory = select_box(space.get(), f.field->box());
-        pack(*f.field, f.field->box(), buf);
-        if (H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, memory.get(), space.get(), transfer.get(),
-                     nonnull(buf)) < 0)
-          throw RunError(
-              cat("HDF5: writing field ", f.name, " to ", tmp.string(), " failed (disk full?)"));
+        const int calls = transfer_calls(*f.field, comm);
+        for (int call = 0; call < calls; ++call) {
+          const bool mine = call < static_cast<int>(f.field->size());
+          const Box box = mine ? (*f.field)[call].box() : Box{};
+          H5Handle memory = select_box(space.get(), box);
+          buf.clear();
+          if (mine) pack((*f.field)[call], box, buf);
+          if (H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, memory.get(), space.get(), transfer.get(),
+                       nonnull(buf)) < 0)
+            throw RunError(
+                cat("HDF5: writing field ", f.name, " to ", tmp.string(), " failed (disk full?)"));
+        }
       }
       H5Handle values(H5Gcreate2(h5.get(), "scalars", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                       H5Gclose, "creating group scalars");
@@ -299,15 +319,20 @@ void read_checkpoint(const std::filesystem::path& file, const Decomposition& dec
   H5Handle transfer = collective_transfer();
   std::vector<double> buf;
   for (std::size_t n = 0; n < fields.size(); ++n) {
-    CellField& f = *fields[n].field;
-    H5Handle space(H5Dget_space(sets[n].get()), H5Sclose, "reading a field's space");
-    H5Handle memory = select_box(space.get(), f.box());
-    buf.resize(static_cast<std::size_t>(f.box().empty() ? 0 : f.box().num_cells()));
-    if (H5Dread(sets[n].get(), H5T_NATIVE_DOUBLE, memory.get(), space.get(), transfer.get(),
-                nonnull(buf)) < 0)
-      throw RunError(cat("HDF5: reading field ", fields[n].name, " of ", file.string(), " failed"));
-    std::size_t i = 0;
-    for_each_cell(f.box(), [&](int x, int y, int z) { f(x, y, z) = buf[i++]; });
+    PatchField& f = *fields[n].field;
+    const int calls = transfer_calls(f, dec.comm());
+    for (int call = 0; call < calls; ++call) {
+      const bool mine = call < static_cast<int>(f.size());
+      const Box box = mine ? f[call].box() : Box{};
+      H5Handle space(H5Dget_space(sets[n].get()), H5Sclose, "reading a field's space");
+      H5Handle memory = select_box(space.get(), box);
+      buf.resize(static_cast<std::size_t>(box.empty() ? 0 : box.num_cells()));
+      if (H5Dread(sets[n].get(), H5T_NATIVE_DOUBLE, memory.get(), space.get(), transfer.get(),
+                  nonnull(buf)) < 0)
+        throw RunError(
+            cat("HDF5: reading field ", fields[n].name, " of ", file.string(), " failed"));
+      if (mine) unpack(f[call], box, buf, 0);
+    }
   }
   for (const auto& [name, v] : stored)
     scalars[name] = v;

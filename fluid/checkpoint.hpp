@@ -13,15 +13,16 @@
 
 namespace urosim::fluid {
 
-class CellField;
+class PatchField;
 class Decomposition;
 
-/// One field of a checkpoint. `field->box()` is this rank's part; the parts of all ranks tile
-/// the field's whole index range [0, global_extent) (x y z cells: the grid's cells for
-/// cell-centred fields, cells + e_d for face component d next to a wall). Ghosts are not stored.
+/// One field of a checkpoint. `field`'s patches are this rank's parts; all ranks' parts lie in
+/// the field's index range [0, global_extent) (x y z cells: the grid's cells for cell-centred
+/// fields, cells + e_d for face component d next to a wall) and do not overlap; a reduced
+/// domain leaves the removed blocks unwritten. Ghosts are not stored.
 struct CheckpointField {
   std::string name;  ///< non-empty, without '/'
-  CellField* field;
+  PatchField* field;
   std::array<int, 3> global_extent;
 };
 
@@ -36,7 +37,7 @@ void write_checkpoint(const std::filesystem::path& file, const Decomposition& de
                       const std::vector<CheckpointField>& fields,
                       const std::map<std::string, double>& scalars);
 
-/// Reads every field's `field->box()` region from `file` (ghosts untouched) and the scalars.
+/// Reads every patch of every field from `file` (ghosts untouched) and the scalars.
 /// Every scalar the file holds is put into `scalars`; the keys present on entry are required.
 /// All checks come before any value is read, so on an error the fields are unchanged.
 /// Collective over dec.comm().

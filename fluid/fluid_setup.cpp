@@ -9,6 +9,57 @@ namespace urosim::fluid {
 
 namespace {
 
+// fluid.grid.blocks: {size: [bx, by, bz], active: [[i, j, k], ...]} or {size: [...], inside:
+// {lower: [x, y, z], upper: [x, y, z]}, margin: d}: the blocks whose cells meet the box grown by
+// the margin.
+BlockSpec read_blocks(const Node& n, const Grid& g) {
+  BlockSpec b;
+  const auto size = n.quantities("size", Dim::none, 3);
+  std::array<int, 3> count{};
+  for (int d = 0; d < 3; ++d) {
+    b.size[d] = static_cast<int>(size[d]);
+    UROSIM_CHECK(b.size[d] >= 1 && b.size[d] == size[d], n.path_of("size"),
+                 ": block sizes are whole cell counts >= 1");
+    count[d] = (g.cells[d] + b.size[d] - 1) / b.size[d];
+  }
+  if (n.has("active")) {
+    const YAML::Node list = n.raw()["active"];
+    UROSIM_CHECK(list.IsSequence(), n.path_of("active"),
+                 ": expected a list of [i, j, k] block indices");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      YAML::Node wrap;
+      wrap["b"] = list[i];
+      const auto idx = Node(wrap, cat(n.path_of("active"), ".", i)).quantities("b", Dim::none, 3);
+      b.active.push_back(
+          {static_cast<int>(idx[0]), static_cast<int>(idx[1]), static_cast<int>(idx[2])});
+    }
+  } else if (auto inside = n.optional_child("inside")) {
+    const auto lo = inside->quantities("lower", Dim::length, 3);
+    const auto hi = inside->quantities("upper", Dim::length, 3);
+    const double margin = n.quantity("margin", Dim::length, 0.0);
+    UROSIM_CHECK(margin >= 0, n.path_of("margin"), ": must be >= 0 cm");
+    inside->done();
+    for (int k = 0; k < count[2]; ++k)
+      for (int j = 0; j < count[1]; ++j)
+        for (int i = 0; i < count[0]; ++i) {
+          const std::array<int, 3> idx{i, j, k};
+          bool meets = true;
+          for (int d = 0; d < 3; ++d) {
+            const double a = g.face(d, idx[d] * b.size[d]);
+            const double z = g.face(d, std::min(g.cells[d], (idx[d] + 1) * b.size[d]));
+            meets = meets && z > lo[d] - margin && a < hi[d] + margin;
+          }
+          if (meets) b.active.push_back(idx);
+        }
+  } else {
+    throw InputError(cat(n.path(),
+                         ": give the blocks kept, `active: [[i, j, k], ...]`, or a box "
+                         "they meet, `inside: {lower: [...], upper: [...]}`"));
+  }
+  n.done();
+  return b;
+}
+
 void read_grid(const Node& n, Grid& g) {
   const YAML::Node cells = n.raw()["cells"];
   UROSIM_CHECK(n.has("cells") && cells.IsSequence() && cells.size() == 3, n.path_of("cells"),
@@ -27,7 +78,6 @@ void read_grid(const Node& n, Grid& g) {
     UROSIM_CHECK(hi[d] > lo[d], n.path_of("upper"), ": ", "xyz"[d], " = ", hi[d],
                  " cm must exceed the lower corner's ", lo[d], " cm");
   }
-  n.done();
 }
 
 std::array<double, 3> three(const std::vector<double>& v) {
@@ -69,7 +119,10 @@ FluidSetup read_fluid_setup(const Node& root, int ranks) {
                " P must be > 0 (a dynamic viscosity; urine at 37 C: about 0.007 P)");
   if (fluid.has("body_force"))
     s.properties.body_force = three(fluid.quantities("body_force", Dim::none, 3));
-  read_grid(fluid.child("grid"), s.grid);
+  const Node grid = fluid.child("grid");
+  read_grid(grid, s.grid);
+  if (auto blocks = grid.optional_child("blocks")) s.blocks = read_blocks(*blocks, s.grid);
+  grid.done();
   s.boundaries =
       std::make_unique<BoundaryConditions>(read_boundaries(fluid.child("boundaries"), s.grid));
   if (auto ps = fluid.optional_child("pressure_solver")) {

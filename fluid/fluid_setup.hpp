@@ -36,8 +36,15 @@ struct FlowPlane {
   double at = 0;
 };
 
+/// A reduced domain (thesis 4.3): the box in blocks of `size` cells, only `active` kept.
+struct BlockSpec {
+  std::array<int, 3> size{};
+  std::vector<std::array<int, 3>> active;
+};
+
 struct FluidSetup {
   Grid grid;
+  std::optional<BlockSpec> blocks;
   std::array<int, 3> dims{0, 0, 0};  ///< process grid (0: free)
   int ranks = 1;
   FluidProperties properties;

@@ -4,6 +4,7 @@
 /// direction d at lower_d + i h_d (the lower face of cell i). A non-periodic direction has one
 /// face more than cells; a periodic one wraps face N onto face 0.
 #include <array>
+#include <vector>
 
 #include "fluid/box.hpp"
 #include "fluid/decomposition.hpp"
@@ -31,12 +32,30 @@ struct Grid {
   }
 };
 
-/// The faces normal to d that a rank holds: those of its cells' lower faces, and the grid's
-/// last face where its box touches the upper face of a non-periodic direction.
-inline Box face_box(const Grid& g, const Decomposition& dec, int d) {
-  Box b = dec.local();
-  if (!g.periodic[d] && dec.at_upper(d)) b.hi[d] += 1;
+/// Where a field lives: at the cell centres, or on the faces normal to x, y or z.
+enum class Centring { kCell = -1, kFaceX = 0, kFaceY = 1, kFaceZ = 2 };
+inline Centring face_centring(int d) {
+  return static_cast<Centring>(d);
+}
+
+/// The faces normal to d that a patch holds: its cells' lower faces, and its upper face too
+/// where the cells beyond it are not in the domain (the grid's face, or a removed block), so
+/// that every face of the domain has one owner.
+inline Box face_box(const Decomposition& dec, const Box& patch, int d) {
+  Box b = patch;
+  std::array<int, 3> beyond = patch.lo;
+  beyond[d] = patch.hi[d];
+  if (!dec.active(beyond[0], beyond[1], beyond[2])) b.hi[d] += 1;
   return b;
+}
+
+/// The boxes a field of the centring holds on this rank (or, with `all`, on every rank, in
+/// the decomposition's patch order).
+inline std::vector<Box> centred_boxes(const Decomposition& dec, Centring c, bool all = false) {
+  std::vector<Box> out;
+  for (const Box& p : all ? dec.all_patches() : dec.patches())
+    out.push_back(c == Centring::kCell ? p : face_box(dec, p, static_cast<int>(c)));
+  return out;
 }
 
 }  // namespace urosim::fluid

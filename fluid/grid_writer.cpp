@@ -3,6 +3,8 @@
 #include <hdf5.h>
 #include <mpi.h>
 
+#include <limits>
+
 #include <charconv>
 #include <cstdint>
 #include <cstdio>
@@ -85,7 +87,7 @@ void agree(MPI_Comm comm, const std::string& error) {
     throw std::logic_error(bad != 0 ? error : "GridWriter::write: bad fields on another rank");
 }
 
-std::string check_fields(const std::vector<GridField>& fields, const Box& local) {
+std::string check_fields(const std::vector<GridField>& fields, const std::vector<Box>& local) {
   std::set<std::string> seen;
   for (const auto& f : fields) {
     if (f.name.empty() || f.name.find('/') != std::string::npos)
@@ -95,10 +97,14 @@ std::string check_fields(const std::vector<GridField>& fields, const Box& local)
     if (f.components.size() != 1 && f.components.size() != 3)
       return cat("GridWriter::write: field '", f.name, "' has ", f.components.size(),
                  " components, expected 1 or 3");
-    for (const CellField* c : f.components)
-      if (c == nullptr || c->box().lo != local.lo || c->box().hi != local.hi)
+    for (const PatchField* c : f.components) {
+      bool over = c != nullptr && c->size() == local.size();
+      for (std::size_t p = 0; over && p < local.size(); ++p)
+        over = (*c)[p].box().lo == local[p].lo && (*c)[p].box().hi == local[p].hi;
+      if (!over)
         return cat("GridWriter::write: a component of field '", f.name,
                    "' is not over the rank's cells (cell-centred values expected)");
+    }
   }
   return {};
 }
@@ -118,7 +124,9 @@ struct GridWriter::Impl {
   MPI_Comm comm = MPI_COMM_NULL;
   int rank = 0;
   std::array<int, 3> cells{};
-  Box local;
+  std::vector<Box> local;  // the patches
+  int calls = 0;           // the most patches a rank has: each rank writes that many times
+  bool holes = false;      // a reduced domain: removed blocks read as NaN
   std::array<double, 3> lower{}, spacing{};
   std::filesystem::path dir;
   std::string stem;
@@ -148,34 +156,48 @@ void GridWriter::Impl::write_field(hid_t group, const GridField& f) const {
   H5Handle create(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "creating a dataset property list");
   // Every cell is written right after: filling the dataset first would write it twice.
   H5Pset_fill_time(create.get(), H5D_FILL_TIME_NEVER);
+  if (holes) {
+    // A reduced domain's removed blocks are never written: they read as NaN, which ParaView
+    // shows as gaps, rather than whatever the disk held.
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    H5Pset_fill_value(create.get(), H5T_NATIVE_DOUBLE, &nan);
+    H5Pset_fill_time(create.get(), H5D_FILL_TIME_ALLOC);
+  }
   H5Handle set(H5Dcreate2(group, f.name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT,
                           create.get(), H5P_DEFAULT),
                H5Dclose, cat("creating dataset ", f.name));
 
-  std::vector<hsize_t> start{static_cast<hsize_t>(local.lo[2]), static_cast<hsize_t>(local.lo[1]),
-                             static_cast<hsize_t>(local.lo[0])};
-  std::vector<hsize_t> count = dataset_dims({local.size(0), local.size(1), local.size(2)}, nc);
-  if (nc > 1) start.push_back(0);
-  std::vector<double> buf;
-  buf.reserve(static_cast<std::size_t>(local.num_cells()) * nc);
-  for_each_cell(local, [&](int i, int j, int k) {
-    for (const CellField* c : f.components)
-      buf.push_back((*c)(i, j, k));
-  });
-  H5Handle memory(H5Screate_simple(rank_n, count.data(), nullptr), H5Sclose,
-                  "creating a memory space");
-  // A rank without cells still joins the collective write, with an empty selection.
-  if (local.empty()) {
-    H5Sselect_none(space.get());
-    H5Sselect_none(memory.get());
-  } else if (H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(),
-                                 nullptr) < 0) {
-    throw RunError(cat("HDF5: selecting this rank's cells of ", f.name, " failed"));
+  // One collective write per patch; a rank with fewer patches joins the others' writes with an
+  // empty selection.
+  for (int call = 0; call < calls; ++call) {
+    const bool mine = call < static_cast<int>(local.size());
+    const Box box = mine ? local[call] : Box{};
+    std::vector<hsize_t> start{static_cast<hsize_t>(box.lo[2]), static_cast<hsize_t>(box.lo[1]),
+                               static_cast<hsize_t>(box.lo[0])};
+    std::vector<hsize_t> count = dataset_dims({box.size(0), box.size(1), box.size(2)}, nc);
+    if (nc > 1) start.push_back(0);
+    std::vector<double> buf;
+    if (mine) {
+      buf.reserve(static_cast<std::size_t>(box.num_cells()) * nc);
+      for_each_cell(box, [&](int i, int j, int k) {
+        for (const PatchField* c : f.components)
+          buf.push_back((*c)[call](i, j, k));
+      });
+    }
+    H5Handle memory(H5Screate_simple(rank_n, count.data(), nullptr), H5Sclose,
+                    "creating a memory space");
+    if (box.empty()) {
+      H5Sselect_none(space.get());
+      H5Sselect_none(memory.get());
+    } else if (H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(),
+                                   nullptr) < 0) {
+      throw RunError(cat("HDF5: selecting this rank's cells of ", f.name, " failed"));
+    }
+    static const double none = 0.0;
+    if (H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, memory.get(), space.get(), transfer.get(),
+                 buf.empty() ? &none : buf.data()) < 0)
+      throw RunError(cat("HDF5: writing field ", f.name, " failed (disk full?)"));
   }
-  static const double none = 0.0;
-  if (H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, memory.get(), space.get(), transfer.get(),
-               buf.empty() ? &none : buf.data()) < 0)
-    throw RunError(cat("HDF5: writing field ", f.name, " failed (disk full?)"));
 }
 
 std::string GridWriter::Impl::grid(int k, double time, const std::vector<GridField>& fields) const {
@@ -247,7 +269,10 @@ GridWriter::GridWriter(const Decomposition& dec, std::array<double, 3> lower,
   MPI_Comm_dup(dec.comm(), &m.comm);
   m.rank = dec.rank();
   m.cells = dec.cells();
-  m.local = dec.local();
+  m.local = dec.patches();
+  int mine = static_cast<int>(m.local.size());
+  MPI_Allreduce(&mine, &m.calls, 1, MPI_INT, MPI_MAX, m.comm);
+  m.holes = dec.reduced();
   m.lower = lower;
   m.spacing = spacing;
   m.dir = dir;

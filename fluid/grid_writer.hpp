@@ -10,15 +10,15 @@
 
 namespace urosim::fluid {
 
-class CellField;
+class PatchField;
 class Decomposition;
 
-/// One field of a step: 1 component (XDMF Scalar) or 3 (Vector, x y z), each a CellField over
-/// the rank's cells (box() == Decomposition::local()) holding the cell-centred values.
+/// One field of a step: 1 component (XDMF Scalar) or 3 (Vector, x y z), each a PatchField over
+/// the rank's patches (Decomposition::patches()) holding the cell-centred values.
 /// Face-centred velocities are averaged to the cells by the caller.
 struct GridField {
   std::string name;  ///< the dataset and ParaView array name; non-empty, no '/'
-  std::vector<const CellField*> components;
+  std::vector<const PatchField*> components;
 };
 
 /// Writes `<dir>/<stem>.h5` (one group /step_000000, /step_000001, ... per step, each with a

@@ -19,8 +19,8 @@ SolverMethod solver_method(const std::string& name) {
 }
 
 std::unique_ptr<LinearSolver> make_linear_solver(SolverMethod method, const Decomposition& dec,
-                                                 const Box& local, StencilProblem problem,
-                                                 SolverOptions options) {
+                                                 const std::vector<Box>& local,
+                                                 StencilProblem problem, SolverOptions options) {
   UROSIM_CHECK(options.tolerance > 0 && options.tolerance < 1,
                "fluid.pressure_solver.tolerance: ", options.tolerance, " must lie in (0, 1)");
   UROSIM_CHECK(options.max_iterations > 0,
@@ -34,12 +34,12 @@ std::unique_ptr<LinearSolver> make_linear_solver(SolverMethod method, const Deco
   throw InputError("fluid.pressure_solver.method: unknown; accepted: pfmg_pcg, boomeramg_pcg");
 }
 
-void remove_mean(std::vector<double>& v, double rows, MPI_Comm comm) {
-  double local = 0, sum = 0;
+void remove_mean(std::vector<double>& v, MPI_Comm comm) {
+  double local[2] = {0, static_cast<double>(v.size())}, sum[2] = {0, 0};
   for (double x : v)
-    local += x;
-  MPI_Allreduce(&local, &sum, 1, MPI_DOUBLE, MPI_SUM, comm);
-  const double mean = sum / rows;
+    local[0] += x;
+  MPI_Allreduce(local, sum, 2, MPI_DOUBLE, MPI_SUM, comm);
+  const double mean = sum[0] / sum[1];
   for (double& x : v)
     x -= mean;
 }

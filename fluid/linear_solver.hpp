@@ -28,9 +28,10 @@ struct SolveResult {
 class LinearSolver {
  public:
   virtual ~LinearSolver() = default;
-  /// Solves (alpha - Lap_h) x = b on this rank's box (interior rows; ghosts untouched),
-  /// starting from x as given (a warm start). Collective.
-  virtual SolveResult solve(const CellField& b, CellField& x) = 0;
+  /// Solves (alpha - Lap_h) x = b on this rank's patches (interior rows; ghosts untouched),
+  /// starting from x as given (a warm start). b is scratch: a singular system's loses its mean.
+  /// Collective.
+  virtual SolveResult solve(PatchField& b, PatchField& x) = 0;
   virtual bool singular() const = 0;
 };
 
@@ -40,15 +41,16 @@ enum class SolverMethod { kPfmgPcg, kBoomerAmgPcg };
 SolverMethod solver_method(const std::string& name);
 const std::vector<std::string>& solver_method_names();
 
-/// `local`: this rank's rows (a sub-box of problem.extent); the decomposition gives the
-/// communicator and the periodic directions.
+/// `local`: this rank's rows, as boxes inside problem.extent (one per patch: the patches of the
+/// field's centring); the decomposition gives the communicator and the periodic directions.
 /// @throws InputError naming fluid.pressure_solver.* for a tolerance outside (0, 1) or a
 /// non-positive iteration cap.
 std::unique_ptr<LinearSolver> make_linear_solver(SolverMethod method, const Decomposition& dec,
-                                                 const Box& local, StencilProblem problem,
+                                                 const std::vector<Box>& local,
+                                                 StencilProblem problem,
                                                  SolverOptions options = {});
 
-/// Removes the global mean of v (the values of this rank's rows; `rows` counts all ranks').
-void remove_mean(std::vector<double>& v, double rows, MPI_Comm comm);
+/// Removes the global mean of v (the values of this rank's rows, over all ranks). Collective.
+void remove_mean(std::vector<double>& v, MPI_Comm comm);
 
 }  // namespace urosim::fluid

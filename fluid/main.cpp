@@ -51,23 +51,22 @@ void set_initial(NavierStokes& ns, const InitialCondition& init) {
   auto& u = ns.state().u;
   if (init.kind == InitialCondition::Kind::kUniform)
     for (int c = 0; c < 3; ++c)
-      for_each_cell(u[c].box(), [&](int i, int j, int k) { u[c](i, j, k) = init.velocity[c]; });
+      assign(u[c], [&](int, int, int) { return init.velocity[c]; });
   if (init.kind == InitialCondition::Kind::kTaylorGreen) {
     const double k = 2 * M_PI / (g.upper[0] - g.lower[0]), a = init.amplitude;
     const double rho = ns.properties().density;
-    for_each_cell(u[0].box(), [&](int i, int j, int kk) {
-      u[0](i, j, kk) = -a * std::cos(k * (g.face(0, i) - g.lower[0])) *
-                       std::sin(k * (g.centre(1, j) - g.lower[1]));
+    assign(u[0], [&](int i, int j, int) {
+      return -a * std::cos(k * (g.face(0, i) - g.lower[0])) *
+             std::sin(k * (g.centre(1, j) - g.lower[1]));
     });
-    for_each_cell(u[1].box(), [&](int i, int j, int kk) {
-      u[1](i, j, kk) = a * std::sin(k * (g.centre(0, i) - g.lower[0])) *
-                       std::cos(k * (g.face(1, j) - g.lower[1]));
+    assign(u[1], [&](int i, int j, int) {
+      return a * std::sin(k * (g.centre(0, i) - g.lower[0])) *
+             std::cos(k * (g.face(1, j) - g.lower[1]));
     });
-    CellField& p = ns.state().p;
-    for_each_cell(p.box(), [&](int i, int j, int kk) {
-      p(i, j, kk) = -rho * a * a / 4 *
-                    (std::cos(2 * k * (g.centre(0, i) - g.lower[0])) +
-                     std::cos(2 * k * (g.centre(1, j) - g.lower[1])));
+    assign(ns.state().p, [&](int i, int j, int) {
+      return -rho * a * a / 4 *
+             (std::cos(2 * k * (g.centre(0, i) - g.lower[0])) +
+              std::cos(2 * k * (g.centre(1, j) - g.lower[1])));
     });
   }
   ns.apply_boundaries();
@@ -96,8 +95,7 @@ std::string blow_up(const NavierStokes& ns, double bound) {
   std::string where;
   const char* names[3] = {"u_x", "u_y", "u_z"};
   for (int c = 0; c < 3; ++c)
-    for_each_cell(st.u[c].box(), [&](int i, int j, int k) {
-      const double v = st.u[c](i, j, k);
+    for_each_value(st.u[c], [&](int i, int j, int k, double v) {
       const double bad = std::isfinite(v) ? std::abs(v) : std::numeric_limits<double>::infinity();
       if (bad > bound && bad > worst) {
         worst = bad;
@@ -107,10 +105,10 @@ std::string blow_up(const NavierStokes& ns, double bound) {
                     x[1], ", ", x[2], ") cm");
       }
     });
-  for_each_cell(st.p.box(), [&](int i, int j, int k) {
-    if (!std::isfinite(st.p(i, j, k)) && worst < std::numeric_limits<double>::infinity()) {
+  for_each_value(st.p, [&](int i, int j, int k, double v) {
+    if (!std::isfinite(v) && worst < std::numeric_limits<double>::infinity()) {
       worst = std::numeric_limits<double>::infinity();
-      where = cat("p = ", st.p(i, j, k), " at cell (", i, ", ", j, ", ", k, ")");
+      where = cat("p = ", v, " at cell (", i, ", ", j, ", ", k, ")");
     }
   });
   struct {
@@ -129,7 +127,7 @@ std::string blow_up(const NavierStokes& ns, double bound) {
 double max_speed(const NavierStokes& ns) {
   double m = 0;
   for (const auto& c : ns.state().u)
-    for_each_cell(c.box(), [&](int i, int j, int k) { m = std::max(m, std::abs(c(i, j, k))); });
+    for_each_value(c, [&](int, int, int, double v) { m = std::max(m, std::abs(v)); });
   return max_all(m, ns.decomposition().comm());
 }
 
@@ -137,42 +135,66 @@ double kinetic_energy(const NavierStokes& ns) {
   // Half rho u^2 over the faces, each face standing for a cell volume.
   double e = 0;
   for (const auto& c : ns.state().u)
-    for_each_cell(c.box(), [&](int i, int j, int k) { e += c(i, j, k) * c(i, j, k); });
+    for_each_value(c, [&](int, int, int, double v) { e += v * v; });
   return 0.5 * ns.properties().density * ns.grid().cell_volume() *
          sum_all(e, ns.decomposition().comm());
 }
 
-/// The cell-centred velocity and pressure at a point (the cell that holds it). Collective.
+/// The cell-centred velocity and pressure at a point (the cell that holds it; zero in a removed
+/// block). Collective.
 std::array<double, 4> probe(const NavierStokes& ns, const DerivedFields& f, const Probe& p) {
   const Grid& g = ns.grid();
   std::array<int, 3> c{};
   for (int d = 0; d < 3; ++d)
     c[d] = std::clamp(static_cast<int>((p.at[d] - g.lower[d]) / g.h(d)), 0, g.cells[d] - 1);
   std::array<double, 4> v{}, all{};
-  if (ns.decomposition().local().contains(c[0], c[1], c[2])) {
-    for (int d = 0; d < 3; ++d)
-      v[d] = f.velocity[d](c[0], c[1], c[2]);
-    v[3] = ns.state().p(c[0], c[1], c[2]);
-  }
+  const auto& patches = ns.decomposition().patches();
+  for (std::size_t q = 0; q < patches.size(); ++q)
+    if (patches[q].contains(c[0], c[1], c[2])) {
+      for (int d = 0; d < 3; ++d)
+        v[d] = f.velocity[d][q](c[0], c[1], c[2]);
+      v[3] = ns.state().p[q](c[0], c[1], c[2]);
+    }
   MPI_Allreduce(v.data(), all.data(), 4, MPI_DOUBLE, MPI_SUM, ns.decomposition().comm());
   return all;
 }
 
+/// A copy of u and p (the last good step, written if the next one blows up).
 struct SavedState {
-  std::array<std::vector<double>, 3> u;
-  std::vector<double> p;
+  std::array<std::vector<std::vector<double>>, 3> u;
+  std::vector<std::vector<double>> p;
   double time = 0;
+  static void save(const PatchField& f, std::vector<std::vector<double>>& to) {
+    to.resize(f.size());
+    for (std::size_t q = 0; q < f.size(); ++q)
+      to[q] = f[q].data();
+  }
+  static void restore(const std::vector<std::vector<double>>& from, PatchField& f) {
+    for (std::size_t q = 0; q < f.size(); ++q)
+      f[q].data() = from[q];
+  }
   void save(const FlowState& s) {
     for (int c = 0; c < 3; ++c)
-      u[c] = s.u[c].data();
-    p = s.p.data();
+      save(s.u[c], u[c]);
+    save(s.p, p);
     time = s.time;
   }
   void restore(FlowState& s) const {
     for (int c = 0; c < 3; ++c)
-      s.u[c].data() = u[c];
-    s.p.data() = p;
+      restore(u[c], s.u[c]);
+    restore(p, s.p);
     s.time = time;
+  }
+  /// max |u - saved u| over this rank's values.
+  double change(const FlowState& s) const {
+    double m = 0;
+    for (int c = 0; c < 3; ++c)
+      for (std::size_t q = 0; q < s.u[c].size(); ++q) {
+        const auto& now = s.u[c][q].data();
+        for (std::size_t n = 0; n < now.size(); ++n)
+          m = std::max(m, std::abs(now[n] - u[c][q][n]));
+      }
+    return m;
   }
 };
 
@@ -199,7 +221,11 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
   root.done();
 
   // 2. The grid over the ranks, the solver, the initial state (or a restart).
-  const Decomposition dec(comm, s.grid.cells, s.grid.periodic, s.dims);
+  const auto dec_ptr =
+      s.blocks ? std::make_unique<Decomposition>(comm, s.grid.cells, s.grid.periodic,
+                                                 s.blocks->size, s.blocks->active)
+               : std::make_unique<Decomposition>(comm, s.grid.cells, s.grid.periodic, s.dims);
+  const Decomposition& dec = *dec_ptr;
   NavierStokes ns(s.grid, dec, *s.boundaries, s.properties, s.step);
   set_initial(ns, s.initial);
   if (s.restart) {
@@ -223,18 +249,25 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
     fs::create_directories(out);
     std::ofstream echo(out / "scene.yaml");
     echo << scene.dump() << "\n";
+    const std::string layout =
+        dec.reduced()
+            ? cat(dec.all_patches().size(), " active blocks, ", dec.active_cells(), " cells")
+            : cat(dec.dims()[0], " x ", dec.dims()[1], " x ", dec.dims()[2]);
     log_info("fluid: ", s.grid.cells[0], " x ", s.grid.cells[1], " x ", s.grid.cells[2],
-             " cells on ", size, " rank(s) (", dec.dims()[0], " x ", dec.dims()[1], " x ",
-             dec.dims()[2], "), viscous limit ", limits0.viscous, " s");
+             " cells on ", size, " rank(s) (", layout, "), viscous limit ", limits0.viscous, " s");
   }
   MPI_Barrier(comm);
   const double setup_seconds = wall_now() - t_start;
-  summary.set("resolution", "fluid_cells", s.grid.num_cells());
+  summary.set("resolution", "fluid_cells", dec.active_cells());
+  if (dec.reduced()) {
+    summary.set("resolution", "fluid_box_cells", s.grid.num_cells());
+    summary.set("resolution", "fluid_blocks", static_cast<long>(dec.all_patches().size()));
+  }
   summary.set("resolution", "fluid_ranks", static_cast<long>(size));
 
   // 3. Outputs: fields (HDF5 + XDMF), the series and the probes (CSV, the leader).
   GridWriter fields(dec, s.grid.lower, s.grid.spacing(), out, "fields");
-  DerivedFields derived(dec.local());
+  DerivedFields derived(dec);
   const auto write_fields = [&] {
     derived.compute(ns);
     fields.write(
@@ -383,13 +416,7 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
     const double vmax = max_speed(ns);
     if (vmax > 0) div_scaled_max = std::max(div_scaled_max, last_div * h_min / vmax);
     if (s.steady) {
-      double change = 0;
-      for (int c = 0; c < 3; ++c) {
-        std::size_t n = 0;
-        for (double v : ns.state().u[c].data())
-          change = std::max(change, std::abs(v - good.u[c][n++]));
-      }
-      change = max_all(change, comm);
+      const double change = max_all(good.change(ns.state()), comm);
       if (vmax > 0 && change / vmax < *s.steady) steady = true;
     }
     const double t = ns.state().time;
@@ -444,6 +471,12 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
   summary.set("pressure_solver", "solves_at_iteration_cap", capped);
   summary.set("viscous", "scheme",
               std::string(s.step.crank_nicolson ? "crank_nicolson" : "explicit"));
+  if (s.step.crank_nicolson) {
+    // Per step, over the three components' Helmholtz solves.
+    summary.set("viscous", "iterations_mean",
+                steps > 0 ? static_cast<double>(viscous_iterations) / steps : 0.0);
+    summary.set("viscous", "relative_residual_max", viscous_residual_max);
+  }
   const StepLimits lim = ns.limits();
   summary.set("time_step", "fluid_dt_min", steps > 0 ? dt_min : 0.0);
   summary.set("time_step", "fluid_dt_max", dt_max);
@@ -454,7 +487,7 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
     summary.set("cost", cat(part, "_seconds_per_step"),
                 steps > 0 ? ns.timers().total(part) / steps : 0.0);
   // ns per cell and step, per rank: the step without the pressure solve, and the solve alone.
-  const double cell_steps = steps > 0 ? steps * static_cast<double>(s.grid.num_cells()) / size : 1;
+  const double cell_steps = steps > 0 ? steps * static_cast<double>(dec.active_cells()) / size : 1;
   summary.set("cost", "ns_per_cell_step_without_pressure",
               1e9 * (step_seconds - ns.timers().total("pressure_solve")) / cell_steps);
   summary.set("cost", "ns_per_cell_step_pressure",

@@ -33,19 +33,23 @@ NavierStokes::NavierStokes(const Grid& grid, const Decomposition& dec, const Bou
       dec_(dec),
       bc_(bc),
       props_(properties),
-      state_{{CellField(face_box(grid, dec, 0), ghosts), CellField(face_box(grid, dec, 1), ghosts),
-              CellField(face_box(grid, dec, 2), ghosts)},
-             CellField(dec.local(), ghosts),
-             {CellField(face_box(grid, dec, 0), 0), CellField(face_box(grid, dec, 1), 0),
-              CellField(face_box(grid, dec, 2), 0)}},
-      h_now_{CellField(face_box(grid, dec, 0), 0), CellField(face_box(grid, dec, 1), 0),
-             CellField(face_box(grid, dec, 2), 0)},
-      rhs_(dec.local(), 0),
-      options_(options),
-      increment_(options.crank_nicolson ? dec.local() : Box{}, ghosts),
-      helmholtz_rhs_{CellField(options.crank_nicolson ? face_box(grid, dec, 0) : Box{}, 0),
-                     CellField(options.crank_nicolson ? face_box(grid, dec, 1) : Box{}, 0),
-                     CellField(options.crank_nicolson ? face_box(grid, dec, 2) : Box{}, 0)} {
+      exchange_cell_(dec, Centring::kCell, ghosts),
+      exchange_face_{GhostExchange(dec, Centring::kFaceX, ghosts),
+                     GhostExchange(dec, Centring::kFaceY, ghosts),
+                     GhostExchange(dec, Centring::kFaceZ, ghosts)},
+      options_(options) {
+  const auto faces = [&](int d) { return centred_boxes(dec, face_centring(d)); };
+  const std::vector<Box> cells = centred_boxes(dec, Centring::kCell), none;
+  for (int d = 0; d < 3; ++d) {
+    state_.u[d] = PatchField(faces(d), ghosts);
+    state_.h_prev[d] = PatchField(faces(d), 0);
+    h_now_[d] = PatchField(faces(d), 0);
+    // Crank-Nicolson's Helmholtz right-hand sides; nothing (no memory) for the explicit step.
+    helmholtz_rhs_[d] = PatchField(options.crank_nicolson ? faces(d) : none, 0);
+  }
+  state_.p = PatchField(cells, ghosts);
+  rhs_ = PatchField(cells, 0);
+  increment_ = PatchField(options.crank_nicolson ? cells : none, ghosts);
   UROSIM_CHECK(props_.density > 0, "fluid.density: ", props_.density, " g/cm3 must be > 0");
   UROSIM_CHECK(props_.viscosity > 0, "fluid.viscosity: ", props_.viscosity,
                " P must be > 0 (a dynamic viscosity; water at 37 C: 0.007 P)");
@@ -63,6 +67,7 @@ NavierStokes::NavierStokes(const Grid& grid, const Decomposition& dec, const Bou
   poisson.extent = grid.cell_extent();
   poisson.spacing = grid.spacing();
   poisson.ghost = [&bc](int f, int i, int j, int k) { return bc.pressure_rule(f, i, j, k); };
+  if (dec.reduced()) poisson.exists = [&dec](int i, int j, int k) { return dec.active(i, j, k); };
   if (options.crank_nicolson)
     for (int f = 0; f < 6; ++f)
       UROSIM_CHECK(
@@ -70,24 +75,37 @@ NavierStokes::NavierStokes(const Grid& grid, const Decomposition& dec, const Bou
           "fluid.viscous: crank_nicolson does not take a velocity inflow and a pressure "
           "region on one face (face ",
           f, "); use viscous: explicit");
-  poisson_ =
-      make_linear_solver(options.method, dec, dec.local(), std::move(poisson), options.pressure);
+  poisson_ = make_linear_solver(options.method, dec, cells, std::move(poisson), options.pressure);
+}
+
+void NavierStokes::fill_velocity() {
+  bc_.set_fixed(state_.u, dec_);
+  for (int d = 0; d < 3; ++d)
+    exchange_face_[d].fill(state_.u[d]);
+  bc_.fill_ghosts(state_.u, dec_);
+}
+
+void NavierStokes::fill_pressure(PatchField& p, bool increment) {
+  exchange_cell_.fill(p);
+  bc_.fill_pressure_ghosts(p, dec_, increment);
 }
 
 void NavierStokes::apply_boundaries() {
-  bc_.apply(state_.u, dec_);
-  bc_.apply_pressure(state_.p, dec_);
+  fill_velocity();
+  fill_pressure(state_.p, false);
 }
 
 // H = -div(u_c u) + nu Lap u_c at the faces of component c (Eqs 2.17-2.18, 2.26-2.28). Under
 // Crank-Nicolson h gets the convection alone (only it is extrapolated) and half_viscous the
 // explicit half, nu / 2 Lap u_c.
-void NavierStokes::compute_h(int c, CellField& h, CellField* half_viscous) const {
-  const auto& u = state_.u;
-  const View vc(u[c]);
-  const std::array<View, 3> v{View(u[0]), View(u[1]), View(u[2])};
-  const double* uc = u[c].data().data();
-  std::array<const double*, 3> ud{u[0].data().data(), u[1].data().data(), u[2].data().data()};
+void NavierStokes::compute_h(int c, std::size_t patch, CellField& h,
+                             CellField* half_viscous) const {
+  const std::array<const CellField*, 3> u{&state_.u[0][patch], &state_.u[1][patch],
+                                          &state_.u[2][patch]};
+  const View vc(*u[c]);
+  const std::array<View, 3> v{View(*u[0]), View(*u[1]), View(*u[2])};
+  const double* uc = u[c]->data().data();
+  std::array<const double*, 3> ud{u[0]->data().data(), u[1]->data().data(), u[2]->data().data()};
   const double nu = props_.nu();
   std::array<double, 3> inv_h{}, inv_h2{};
   for (int d = 0; d < 3; ++d) {
@@ -137,30 +155,34 @@ void NavierStokes::predict(double dt) {
   const bool cn = options_.crank_nicolson;
   // All of H^n first: it reads every component of u^n.
   for (int c = 0; c < 3; ++c)
-    compute_h(c, h_now_[c], cn ? &helmholtz_rhs_[c] : nullptr);
-  for (int c = 0; c < 3; ++c) {
-    CellField& uc = state_.u[c];
-    const CellField& hn = h_now_[c];
-    const CellField& hp = state_.h_prev[c];
-    CellField& half = helmholtz_rhs_[c];
-    const View vp(state_.p);
-    const double* p = state_.p.data().data();
-    const long sp = vp.stride(c);
-    const double inv_h = 1.0 / grid_.h(c), f = props_.body_force[c] / rho;
-    const double alpha = cn ? 2.0 / (props_.nu() * dt) : 0.0;
-    for_each_cell(uc.box(), [&](int i, int j, int k) {
-      const long m = vp.index(i, j, k);
-      const double grad_prev = (p[m] - p[m - sp]) * inv_h / rho;
-      const double extrapolated = r > 0 ? beta_ * hn(i, j, k) - (r / 2) * hp(i, j, k) : hn(i, j, k);
-      // Eq 2.39's pressure history, or the whole old gradient of the incremental form.
-      const double pressure = cn ? -grad_prev : (r / 2) * grad_prev;
-      const double explicit_part = dt * (extrapolated + pressure + f);
-      if (cn)
-        half(i, j, k) = alpha * (uc(i, j, k) + explicit_part + dt * half(i, j, k));
-      else
-        uc(i, j, k) += explicit_part;
-    });
-  }
+    for (std::size_t q = 0; q < h_now_[c].size(); ++q)
+      compute_h(c, q, h_now_[c][q], cn ? &helmholtz_rhs_[c][q] : nullptr);
+  for (int c = 0; c < 3; ++c)
+    for (std::size_t q = 0; q < state_.u[c].size(); ++q) {
+      CellField& uc = state_.u[c][q];
+      const CellField& hn = h_now_[c][q];
+      const CellField& hp = state_.h_prev[c][q];
+      const View vp(state_.p[q]);
+      const double* p = state_.p[q].data().data();
+      const long sp = vp.stride(c);
+      const double inv_h = 1.0 / grid_.h(c), f = props_.body_force[c] / rho;
+      const double alpha = cn ? 2.0 / (props_.nu() * dt) : 0.0;
+      for_each_cell(uc.box(), [&](int i, int j, int k) {
+        const long m = vp.index(i, j, k);
+        const double grad_prev = (p[m] - p[m - sp]) * inv_h / rho;
+        const double extrapolated =
+            r > 0 ? beta_ * hn(i, j, k) - (r / 2) * hp(i, j, k) : hn(i, j, k);
+        // Eq 2.39's pressure history, or the whole old gradient of the incremental form.
+        const double pressure = cn ? -grad_prev : (r / 2) * grad_prev;
+        const double explicit_part = dt * (extrapolated + pressure + f);
+        if (cn) {
+          CellField& half = helmholtz_rhs_[c][q];
+          half(i, j, k) = alpha * (uc(i, j, k) + explicit_part + dt * half(i, j, k));
+        } else {
+          uc(i, j, k) += explicit_part;
+        }
+      });
+    }
   std::swap(state_.h_prev, h_now_);
   const double t1 = wall_now();
   if (cn)
@@ -190,113 +212,141 @@ void NavierStokes::viscous_solve(int c, double dt) {
                                                                     : GhostRule::kNeumann;
       };
       prob.fixed = [this, e](int i, int j, int k) {
-        if (grid_.periodic[e]) return false;
         const std::array<int, 3> idx{i, j, k};
+        std::array<int, 3> below = idx;
+        below[e] -= 1;
+        const bool lower_boundary = !dec_.active(below[0], below[1], below[2]);
+        const bool upper_boundary = !dec_.active(i, j, k);
+        if (!lower_boundary && !upper_boundary) return false;
+        const bool grid_face = !grid_.periodic[e] && (idx[e] == 0 || idx[e] == grid_.cells[e]);
+        if (!grid_face) return true;  // next to a removed block: held at zero
         const auto t = tangential(e);
-        if (idx[e] == 0) return bc_.fixed(2 * e, idx[t[0]], idx[t[1]]);
-        if (idx[e] == grid_.cells[e]) return bc_.fixed(2 * e + 1, idx[t[0]], idx[t[1]]);
-        return false;
+        return bc_.fixed(idx[e] == 0 ? 2 * e : 2 * e + 1, idx[t[0]], idx[t[1]]);
       };
-      helmholtz_[e] = make_linear_solver(options_.method, dec_, face_box(grid_, dec_, e),
-                                         std::move(prob), options_.pressure);
+      if (dec_.reduced())
+        prob.exists = [this, e](int i, int j, int k) { return dec_.face_exists(e, i, j, k); };
+      helmholtz_[e] =
+          make_linear_solver(options_.method, dec_, centred_boxes(dec_, face_centring(e)),
+                             std::move(prob), options_.pressure);
     }
     helmholtz_dt_ = dt;
   }
-  CellField& b = helmholtz_rhs_[c];
-  CellField& u = state_.u[c];
-  for (int d = 0; d < 3; ++d) {
-    if (grid_.periodic[d]) continue;
-    const double coupling = 1.0 / (grid_.h(d) * grid_.h(d));
-    const auto t = tangential(d);
-    for (int side = 0; side < 2; ++side) {
-      if (side == 0 ? !dec_.at_lower(d) : !dec_.at_upper(d)) continue;
-      const int f = 2 * d + side;
-      Box rows = b.box();
-      // (A fixed row's neighbours on other ranks would be missed: the constructor refuses the
-      // one case where that matters, a given inflow next to a pressure region on one face.)
-      if (d == c) {
-        // The fixed face itself keeps its value; the row next to it takes c * value.
-        const int face = side == 0 ? 0 : grid_.cells[d];
-        rows.lo[d] = face;
-        rows.hi[d] = face + 1;
+  for (std::size_t q = 0; q < state_.u[c].size(); ++q) {
+    CellField& b = helmholtz_rhs_[c][q];
+    CellField& u = state_.u[c][q];
+    const Box& box = b.box();
+    for (int d = 0; d < 3; ++d) {
+      const double coupling = 1.0 / (grid_.h(d) * grid_.h(d));
+      const auto t = tangential(d);
+      for (int side = 0; side < 2; ++side) {
+        const int f = 2 * d + side;
+        const bool grid_face =
+            !grid_.periodic[d] && (side == 0 ? box.lo[d] == 0 : box.hi[d] >= grid_.cells[d]);
+        if (d == c) {
+          // A fixed face keeps its value; the rows next to it take c * value. (A fixed row's
+          // neighbours on other patches would be missed: the constructor refuses the one case
+          // where that matters, a given inflow next to a pressure region on one face; faces to
+          // removed blocks are held at zero.)
+          const int face = side == 0 ? box.lo[d] : box.hi[d] - 1;
+          std::array<int, 3> probe = box.lo;
+          probe[d] = side == 0 ? face - 1 : face;
+          if (dec_.active(probe[0], probe[1], probe[2])) continue;
+          Box rows = box;
+          rows.lo[d] = face;
+          rows.hi[d] = face + 1;
+          for_each_cell(rows, [&](int i, int j, int k) {
+            const std::array<int, 3> idx{i, j, k};
+            if (grid_face && !bc_.fixed(f, idx[t[0]], idx[t[1]])) return;
+            b(i, j, k) = u(i, j, k);
+            for (int a = 0; a < 3; ++a)
+              for (int step : {-1, 1}) {
+                std::array<int, 3> n = idx;
+                n[a] += step;
+                if (!box.contains(n[0], n[1], n[2])) continue;
+                const bool neighbour_fixed =
+                    a == d ? false : !grid_face || bc_.fixed(f, n[t[0]], n[t[1]]);
+                if (!neighbour_fixed) b(n[0], n[1], n[2]) += u(i, j, k) / (grid_.h(a) * grid_.h(a));
+              }
+          });
+          continue;
+        }
+        if (!grid_face) continue;  // removed blocks: free slip, a Neumann ghost
+        Box rows = box;
+        rows.lo[d] = side == 0 ? 0 : grid_.cells[d] - 1;
+        rows.hi[d] = rows.lo[d] + 1;
         for_each_cell(rows, [&](int i, int j, int k) {
           const std::array<int, 3> idx{i, j, k};
-          if (!bc_.fixed(f, idx[t[0]], idx[t[1]])) return;
-          b(i, j, k) = u(i, j, k);
-          for (int a = 0; a < 3; ++a)
-            for (int step : {-1, 1}) {
-              std::array<int, 3> n = idx;
-              n[a] += step;
-              if (!b.box().contains(n[0], n[1], n[2])) continue;
-              const bool neighbour_fixed = a == d ? false : bc_.fixed(f, n[t[0]], n[t[1]]);
-              if (!neighbour_fixed) b(n[0], n[1], n[2]) += u(i, j, k) / (grid_.h(a) * grid_.h(a));
-            }
+          const BoundaryEntry& e = bc_.at(f, idx[t[0]], idx[t[1]]);
+          if (e.type == BcType::kNoSlip || e.type == BcType::kVelocity)
+            b(i, j, k) += 2 * coupling * e.velocity[c];
         });
-        continue;
       }
-      rows.lo[d] = side == 0 ? 0 : grid_.cells[d] - 1;
-      rows.hi[d] = rows.lo[d] + 1;
-      for_each_cell(rows, [&](int i, int j, int k) {
-        const std::array<int, 3> idx{i, j, k};
-        const BoundaryEntry& e = bc_.at(f, idx[t[0]], idx[t[1]]);
-        if (e.type == BcType::kNoSlip || e.type == BcType::kVelocity)
-          b(i, j, k) += 2 * coupling * e.velocity[c];
-      });
     }
   }
-  last_viscous_ = helmholtz_[c]->solve(b, u);
+  const SolveResult r = helmholtz_[c]->solve(helmholtz_rhs_[c], state_.u[c]);
+  if (c == 0) last_viscous_ = {};
+  last_viscous_.iterations += r.iterations;
+  last_viscous_.relative_residual = std::max(last_viscous_.relative_residual, r.relative_residual);
 }
 
 SolveResult NavierStokes::project() {
   const double t0 = wall_now();
   auto& u = state_.u;
-  for (auto& c : u)
-    exchange_ghosts(c, dec_);
+  for (int d = 0; d < 3; ++d)
+    exchange_face_[d].fill(u[d]);
   // Explicit (Eq 2.40): the pressure itself, b = -rho div u* / (beta dt) + 2 c p_b beside a
   // pressure face. Crank-Nicolson: the increment phi, b = -rho div u* / dt, phi = 0 there.
   const bool cn = options_.crank_nicolson;
   const double step_factor = cn ? dt_ : beta_ * dt_;
   const double scale = props_.density / step_factor;
-  for_each_cell(dec_.local(),
-                [&](int i, int j, int k) { rhs_(i, j, k) = -scale * divergence(i, j, k); });
-  for (int d = 0; d < 3 && !cn; ++d) {
-    if (grid_.periodic[d]) continue;
-    const double c = 1.0 / (grid_.h(d) * grid_.h(d));
-    const auto t = tangential(d);
-    for (int side = 0; side < 2; ++side) {
-      if (side == 0 ? !dec_.at_lower(d) : !dec_.at_upper(d)) continue;
-      Box row = dec_.local();
-      row.lo[d] = side == 0 ? 0 : grid_.cells[d] - 1;
-      row.hi[d] = row.lo[d] + 1;
-      for_each_cell(row, [&](int i, int j, int k) {
-        const std::array<int, 3> idx{i, j, k};
-        const BoundaryEntry& e = bc_.at(2 * d + side, idx[t[0]], idx[t[1]]);
-        if (e.type == BcType::kPressure) rhs_(i, j, k) += 2 * c * e.pressure;
-      });
+  for (std::size_t q = 0; q < rhs_.size(); ++q) {
+    CellField& rhs = rhs_[q];
+    for_each_cell(rhs.box(),
+                  [&](int i, int j, int k) { rhs(i, j, k) = -scale * divergence(q, i, j, k); });
+    for (int d = 0; d < 3 && !cn; ++d) {
+      if (grid_.periodic[d]) continue;
+      const double c = 1.0 / (grid_.h(d) * grid_.h(d));
+      const auto t = tangential(d);
+      for (int side = 0; side < 2; ++side) {
+        if (side == 0 ? rhs.box().lo[d] != 0 : rhs.box().hi[d] != grid_.cells[d]) continue;
+        Box row = rhs.box();
+        row.lo[d] = side == 0 ? 0 : grid_.cells[d] - 1;
+        row.hi[d] = row.lo[d] + 1;
+        for_each_cell(row, [&](int i, int j, int k) {
+          const std::array<int, 3> idx{i, j, k};
+          const BoundaryEntry& e = bc_.at(2 * d + side, idx[t[0]], idx[t[1]]);
+          if (e.type == BcType::kPressure) rhs(i, j, k) += 2 * c * e.pressure;
+        });
+      }
     }
   }
-  CellField& solved = cn ? increment_ : state_.p;
+  PatchField& solved = cn ? increment_ : state_.p;
   const double t1 = wall_now();
   const SolveResult result = poisson_->solve(rhs_, solved);
   const double t2 = wall_now();
-  bc_.apply_pressure(solved, dec_, /*increment=*/cn);
+  fill_pressure(solved, /*increment=*/cn);
   const double rho = props_.density;
-  for (int c = 0; c < 3; ++c) {
-    const View vp(solved);
-    const double* p = solved.data().data();
-    const long sp = vp.stride(c);
-    const double factor = step_factor / (rho * grid_.h(c));
-    for_each_cell(u[c].box(), [&](int i, int j, int k) {
-      const long m = vp.index(i, j, k);
-      u[c](i, j, k) -= factor * (p[m] - p[m - sp]);
-    });
-  }
+  for (int c = 0; c < 3; ++c)
+    for (std::size_t q = 0; q < u[c].size(); ++q) {
+      const View vp(solved[q]);
+      const double* p = solved[q].data().data();
+      const long sp = vp.stride(c);
+      const double factor = step_factor / (rho * grid_.h(c));
+      CellField& uc = u[c][q];
+      for_each_cell(uc.box(), [&](int i, int j, int k) {
+        const long m = vp.index(i, j, k);
+        uc(i, j, k) -= factor * (p[m] - p[m - sp]);
+      });
+    }
   if (cn) {
-    for_each_cell(dec_.local(),
-                  [&](int i, int j, int k) { state_.p(i, j, k) += increment_(i, j, k); });
-    bc_.apply_pressure(state_.p, dec_);
+    for (std::size_t q = 0; q < state_.p.size(); ++q) {
+      CellField& p = state_.p[q];
+      const CellField& phi = increment_[q];
+      for_each_cell(p.box(), [&](int i, int j, int k) { p(i, j, k) += phi(i, j, k); });
+    }
+    fill_pressure(state_.p, false);
   }
-  bc_.apply(u, dec_);
+  fill_velocity();
   state_.time += dt_;
   state_.step += 1;
   state_.dt_prev = dt_;
@@ -305,31 +355,36 @@ SolveResult NavierStokes::project() {
   return result;
 }
 
-double NavierStokes::divergence(int i, int j, int k) const {
+double NavierStokes::divergence(std::size_t q, int i, int j, int k) const {
   const auto& u = state_.u;
-  return (u[0](i + 1, j, k) - u[0](i, j, k)) / grid_.h(0) +
-         (u[1](i, j + 1, k) - u[1](i, j, k)) / grid_.h(1) +
-         (u[2](i, j, k + 1) - u[2](i, j, k)) / grid_.h(2);
+  return (u[0][q](i + 1, j, k) - u[0][q](i, j, k)) / grid_.h(0) +
+         (u[1][q](i, j + 1, k) - u[1][q](i, j, k)) / grid_.h(1) +
+         (u[2][q](i, j, k + 1) - u[2][q](i, j, k)) / grid_.h(2);
 }
 
 double NavierStokes::max_divergence() const {
   double m = 0;
-  for_each_cell(dec_.local(),
-                [&](int i, int j, int k) { m = std::max(m, std::abs(divergence(i, j, k))); });
+  for (std::size_t q = 0; q < state_.p.size(); ++q)
+    for_each_cell(state_.p[q].box(),
+                  [&](int i, int j, int k) { m = std::max(m, std::abs(divergence(q, i, j, k))); });
   double all = 0;
   MPI_Allreduce(&m, &all, 1, MPI_DOUBLE, MPI_MAX, dec_.comm());
   return all;
 }
 
 StepLimits NavierStokes::limits() const {
-  const auto& u = state_.u;
   double rate = 0;  // max over cells of sum_d |u_d| / h_d
-  for_each_cell(dec_.local(), [&](int i, int j, int k) {
-    const double s = std::max(std::abs(u[0](i, j, k)), std::abs(u[0](i + 1, j, k))) / grid_.h(0) +
-                     std::max(std::abs(u[1](i, j, k)), std::abs(u[1](i, j + 1, k))) / grid_.h(1) +
-                     std::max(std::abs(u[2](i, j, k)), std::abs(u[2](i, j, k + 1))) / grid_.h(2);
-    rate = std::max(rate, s);
-  });
+  for (std::size_t q = 0; q < state_.p.size(); ++q) {
+    const auto& u0 = state_.u[0][q];
+    const auto& u1 = state_.u[1][q];
+    const auto& u2 = state_.u[2][q];
+    for_each_cell(state_.p[q].box(), [&](int i, int j, int k) {
+      const double s = std::max(std::abs(u0(i, j, k)), std::abs(u0(i + 1, j, k))) / grid_.h(0) +
+                       std::max(std::abs(u1(i, j, k)), std::abs(u1(i, j + 1, k))) / grid_.h(1) +
+                       std::max(std::abs(u2(i, j, k)), std::abs(u2(i, j, k + 1))) / grid_.h(2);
+      rate = std::max(rate, s);
+    });
+  }
   double all = 0;
   MPI_Allreduce(&rate, &all, 1, MPI_DOUBLE, MPI_MAX, dec_.comm());
   // The boundaries' speeds (a lid, an inflow) are the flow's too, before it has them.

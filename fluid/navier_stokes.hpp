@@ -25,6 +25,7 @@
 #include "common/log.hpp"
 #include "fluid/boundary_conditions.hpp"
 #include "fluid/cell_field.hpp"
+#include "fluid/ghost_exchange.hpp"
 #include "fluid/grid.hpp"
 #include "fluid/linear_solver.hpp"
 
@@ -45,9 +46,9 @@ struct StepOptions {
 
 /// Everything a restart needs: u^n, the last pressure, H^(n-1) and the last step.
 struct FlowState {
-  std::array<CellField, 3> u;       ///< cm/s on the faces
-  CellField p;                      ///< Ba at the cell centres: the last pressure solved
-  std::array<CellField, 3> h_prev;  ///< H^(n-1), cm/s2; unused while dt_prev == 0
+  std::array<PatchField, 3> u;       ///< cm/s on the faces
+  PatchField p;                      ///< Ba at the cell centres: the last pressure solved
+  std::array<PatchField, 3> h_prev;  ///< H^(n-1), cm/s2; unused while dt_prev == 0
   double time = 0;
   long step = 0;
   double dt_prev = 0;  ///< 0: no history yet (the next step is forward Euler)
@@ -80,7 +81,8 @@ class NavierStokes {
   /// Wall time by part: predict (H, AB2, boundaries), viscous_solve (Crank-Nicolson),
   /// pressure_solve (hypre), correct (the rest of the projection).
   const Timers& timers() const { return timers_; }
-  /// The last Helmholtz solve's iterations and residual (Crank-Nicolson).
+  /// The last step's Helmholtz solves: iterations summed over the components, the largest
+  /// residual (Crank-Nicolson).
   const SolveResult& last_viscous_solve() const { return last_viscous_; }
 
   /// u* from u^n (in place in state().u), for a step of dt.
@@ -94,25 +96,31 @@ class NavierStokes {
 
   /// max |div u| over the cells (1/s). Collective.
   double max_divergence() const;
-  /// div u of cell (i, j, k) (this rank's cells, ghosts filled).
-  double divergence(int i, int j, int k) const;
+  /// div u of cell (i, j, k) of local patch q (ghosts filled).
+  double divergence(std::size_t q, int i, int j, int k) const;
+  /// The exchange plans of the cell-centred fields and the faces of direction d.
+  const GhostExchange& cell_exchange() const { return exchange_cell_; }
 
  private:
-  void compute_h(int c, CellField& h, CellField* half_viscous) const;
+  void compute_h(int c, std::size_t patch, CellField& h, CellField* half_viscous) const;
+  void fill_velocity();
+  void fill_pressure(PatchField& p, bool increment);
   void viscous_solve(int c, double dt);
   Grid grid_;
   const Decomposition& dec_;
   const BoundaryConditions& bc_;
   FluidProperties props_;
+  GhostExchange exchange_cell_;
+  std::array<GhostExchange, 3> exchange_face_;
   FlowState state_;
-  std::array<CellField, 3> h_now_;
-  CellField rhs_;
+  std::array<PatchField, 3> h_now_;
+  PatchField rhs_;
   StepOptions options_;
   std::unique_ptr<LinearSolver> poisson_;
   // Crank-Nicolson only: the pressure increment, the Helmholtz right-hand sides and solvers, set up
   // for one dt.
-  CellField increment_;
-  std::array<CellField, 3> helmholtz_rhs_;
+  PatchField increment_;
+  std::array<PatchField, 3> helmholtz_rhs_;
   std::array<std::unique_ptr<LinearSolver>, 3> helmholtz_;
   double helmholtz_dt_ = 0;
   SolveResult last_viscous_;

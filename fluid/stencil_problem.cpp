@@ -1,5 +1,7 @@
 #include "fluid/stencil_problem.hpp"
 
+#include "common/error.hpp"
+
 namespace urosim::fluid {
 
 StencilRow stencil_row(const StencilProblem& p, const std::array<bool, 3>& periodic, int i, int j,
@@ -23,6 +25,10 @@ StencilRow stencil_row(const StencilProblem& p, const std::array<bool, 3>& perio
         continue;
       }
       if (beyond) n[d] = side == 0 ? p.extent.hi[d] - 1 : p.extent.lo[d];
+      if (p.exists && !p.exists(n[0], n[1], n[2])) {
+        row.diagonal -= c;
+        continue;
+      }
       if (p.fixed && p.fixed(n[0], n[1], n[2])) continue;
       row.off[2 * d + side] = -c;
     }
@@ -30,11 +36,31 @@ StencilRow stencil_row(const StencilProblem& p, const std::array<bool, 3>& perio
   return row;
 }
 
-bool is_singular(const StencilProblem& p, const std::array<bool, 3>& periodic, const Box& local,
-                 MPI_Comm comm) {
+void check_rows(const StencilProblem& p, const std::vector<Box>& local, MPI_Comm comm) {
+  long counts[2] = {0, 0}, all[2] = {0, 0};  // rows given; rows outside or missing
+  for (const Box& b : local) {
+    if (b.empty()) continue;
+    counts[0] += b.num_cells();
+    const Box inside = intersect(b, p.extent);
+    if (inside.empty() || inside.num_cells() != b.num_cells()) counts[1] += 1;
+  }
+  MPI_Allreduce(counts, all, 2, MPI_LONG, MPI_SUM, comm);
+  long expected = p.extent.num_cells();
+  if (p.exists) {
+    expected = 0;
+    for_each_cell(p.extent, [&](int i, int j, int k) { expected += p.exists(i, j, k) ? 1 : 0; });
+  }
+  UROSIM_CHECK(all[1] == 0 && all[0] == expected, "fluid linear solver: the ranks hold ", all[0],
+               " rows, the system has ", expected,
+               all[1] > 0 ? " (and some boxes leave the extent)" : "",
+               "; each row must be on exactly one rank");
+}
+
+bool is_singular(const StencilProblem& p, const std::array<bool, 3>& periodic,
+                 const std::vector<Box>& local, MPI_Comm comm) {
   int anchored = p.shift != 0;
-  if (!anchored)
-    for_each_cell(local, [&](int i, int j, int k) {
+  for (const Box& box : local)
+    for_each_cell(box, [&](int i, int j, int k) {
       if (anchored) return;
       if (p.fixed && p.fixed(i, j, k)) anchored = 1;
       const std::array<int, 3> idx{i, j, k};

@@ -14,6 +14,7 @@
 #include <array>
 
 #include <functional>
+#include <vector>
 
 #include "fluid/box.hpp"
 
@@ -29,7 +30,21 @@ struct StencilProblem {
   std::function<GhostRule(int f, int i, int j, int k)> ghost;
   /// Rows held at their value; empty: none.
   std::function<bool(int i, int j, int k)> fixed;
+  /// Rows of the system (a reduced domain's); empty: every row of the extent. A missing
+  /// neighbour inside the extent (a removed block) is a zero-gradient (Neumann) ghost.
+  std::function<bool(int i, int j, int k)> exists;
 };
+
+/// The condition number bound (alpha + 4 sum_d 1/h_d^2) / alpha of the shifted system: below
+/// about 10 a diagonally preconditioned CG needs a handful of cheap iterations, fewer seconds
+/// than a multigrid cycle's (a Crank-Nicolson step at a convective time step).
+inline double shifted_condition(const StencilProblem& p) {
+  double sum = 0;
+  for (int d = 0; d < 3; ++d)
+    sum += 1.0 / (p.spacing[d] * p.spacing[d]);
+  return p.shift > 0 ? (p.shift + 4 * sum) / p.shift : 1e300;
+}
+constexpr double kDiagonalEnough = 10.0;
 
 /// The coupling 1 / h^2 of direction d.
 inline double coupling(const StencilProblem& p, int d) {
@@ -49,9 +64,15 @@ struct StencilRow {
 StencilRow stencil_row(const StencilProblem& p, const std::array<bool, 3>& periodic, int i, int j,
                        int k);
 
+/// Checks, on every rank together, that the ranks' rows are the system's: each box inside the
+/// extent and, over all ranks, as many rows as the extent has existing ones (a missing row
+/// would silently become a fixed zero, or a wrong column).
+/// @throws InputError on every rank otherwise.
+void check_rows(const StencilProblem& p, const std::vector<Box>& local, MPI_Comm comm);
+
 /// Whether the matrix has constants in its null space (no shift, Dirichlet ghost or fixed row).
 /// Collective over comm (the rows are spread over its ranks).
-bool is_singular(const StencilProblem& p, const std::array<bool, 3>& periodic, const Box& local,
-                 MPI_Comm comm);
+bool is_singular(const StencilProblem& p, const std::array<bool, 3>& periodic,
+                 const std::vector<Box>& local, MPI_Comm comm);
 
 }  // namespace urosim::fluid

@@ -2,6 +2,9 @@
 
 #include <array>
 
+// hypre 2.26 has no public inner product or axpy on a StructVector; its own solvers use these.
+#include <_hypre_struct_mv.h>
+
 namespace urosim::fluid {
 
 namespace {
@@ -21,16 +24,19 @@ void extents(const Box& b, std::array<HYPRE_Int, 3>& lo, std::array<HYPRE_Int, 3
 
 }  // namespace
 
-StructPcgSolver::StructPcgSolver(const Decomposition& dec, const Box& local, StencilProblem problem,
-                                 SolverOptions options)
+StructPcgSolver::StructPcgSolver(const Decomposition& dec, const std::vector<Box>& local,
+                                 StencilProblem problem, SolverOptions options)
     : comm_(dec.comm()), local_(local) {
-  rows_ = static_cast<double>(problem.extent.num_cells());
+  check_rows(problem, local, comm_);
   singular_ = is_singular(problem, dec.periodic(), local, comm_);
   std::array<HYPRE_Int, 3> lo{}, hi{};
-  extents(local, lo, hi);
 
+  // One hypre box per patch: a reduced domain's removed blocks are simply not in the grid.
   HYPRE_StructGridCreate(comm_, 3, &grid_);
-  HYPRE_StructGridSetExtents(grid_, lo.data(), hi.data());
+  for (const Box& box : local) {
+    extents(box, lo, hi);
+    HYPRE_StructGridSetExtents(grid_, lo.data(), hi.data());
+  }
   std::array<HYPRE_Int, 3> period{};
   for (int d = 0; d < 3; ++d)
     period[d] = dec.periodic()[d] ? problem.extent.size(d) : 0;
@@ -44,19 +50,24 @@ StructPcgSolver::StructPcgSolver(const Decomposition& dec, const Box& local, Ste
   }
 
   HYPRE_StructMatrixCreate(comm_, grid_, stencil_, &a_);
-  HYPRE_StructMatrixSetSymmetric(a_, 0);
+  HYPRE_StructMatrixSetSymmetric(a_, 1);  // half the off-diagonals stored, on every level
   HYPRE_StructMatrixInitialize(a_);
-  std::vector<double> values;
-  values.reserve(static_cast<std::size_t>(local.num_cells()) * kEntries);
-  for_each_cell(local, [&](int i, int j, int k) {
-    const StencilRow row = stencil_row(problem, dec.periodic(), i, j, k);
-    values.push_back(row.diagonal);
-    values.insert(values.end(), row.off.begin(), row.off.end());
-  });
   std::array<HYPRE_Int, kEntries> entries{};
   for (int e = 0; e < kEntries; ++e)
     entries[e] = e;
-  HYPRE_StructMatrixSetBoxValues(a_, lo.data(), hi.data(), kEntries, entries.data(), values.data());
+  std::vector<double> values;
+  for (const Box& box : local) {
+    values.clear();
+    values.reserve(static_cast<std::size_t>(box.num_cells()) * kEntries);
+    for_each_cell(box, [&](int i, int j, int k) {
+      const StencilRow row = stencil_row(problem, dec.periodic(), i, j, k);
+      values.push_back(row.diagonal);
+      values.insert(values.end(), row.off.begin(), row.off.end());
+    });
+    extents(box, lo, hi);
+    HYPRE_StructMatrixSetBoxValues(a_, lo.data(), hi.data(), kEntries, entries.data(),
+                                   values.data());
+  }
   HYPRE_StructMatrixAssemble(a_);
 
   HYPRE_StructVectorCreate(comm_, grid_, &b_);
@@ -68,26 +79,62 @@ StructPcgSolver::StructPcgSolver(const Decomposition& dec, const Box& local, Ste
   HYPRE_StructPCGSetTol(pcg_, options.tolerance);
   HYPRE_StructPCGSetMaxIter(pcg_, options.max_iterations);
   HYPRE_StructPCGSetTwoNorm(pcg_, 1);
-  HYPRE_StructPFMGCreate(comm_, &pfmg_);
-  HYPRE_StructPFMGSetMaxIter(pfmg_, 1);
-  HYPRE_StructPFMGSetTol(pfmg_, 0.0);
-  HYPRE_StructPFMGSetZeroGuess(pfmg_);
-  // Symmetric red-black Gauss-Seidel keeps CG's preconditioner symmetric, but not once
-  // coarsening leaves a periodic direction of odd length (down to 1 cell, its own neighbour):
-  // there the colouring breaks and CG stalls (tests: WallsAndAThinPeriodicDirection). Weighted
-  // Jacobi is symmetric on any grid.
-  const bool any_periodic = dec.periodic()[0] || dec.periodic()[1] || dec.periodic()[2];
-  HYPRE_StructPFMGSetRelaxType(pfmg_, any_periodic ? 1 : 2);
-  HYPRE_StructPFMGSetNumPreRelax(pfmg_, 1);
-  HYPRE_StructPFMGSetNumPostRelax(pfmg_, 1);
-  HYPRE_StructPCGSetPrecond(pcg_, HYPRE_StructPFMGSolve, HYPRE_StructPFMGSetup, pfmg_);
+  if (shifted_condition(problem) < kDiagonalEnough) {
+    // A well-conditioned Helmholtz system: diagonal scaling, no hierarchy to build or cycle.
+    HYPRE_StructPCGSetPrecond(pcg_, HYPRE_StructDiagScale, HYPRE_StructDiagScaleSetup, nullptr);
+  } else {
+    HYPRE_StructPFMGCreate(comm_, &pfmg_);
+    HYPRE_StructPFMGSetMaxIter(pfmg_, 1);
+    HYPRE_StructPFMGSetTol(pfmg_, 0.0);
+    HYPRE_StructPFMGSetZeroGuess(pfmg_);
+    // Symmetric red-black Gauss-Seidel keeps CG's preconditioner symmetric, but not once
+    // coarsening leaves a periodic direction of odd length (down to 1 cell, its own neighbour):
+    // there the colouring breaks and CG stalls (tests: WallsAndAThinPeriodicDirection). Weighted
+    // Jacobi is symmetric on any grid.
+    const bool any_periodic = dec.periodic()[0] || dec.periodic()[1] || dec.periodic()[2];
+    HYPRE_StructPFMGSetRelaxType(pfmg_, any_periodic ? 1 : 2);
+    HYPRE_StructPFMGSetNumPreRelax(pfmg_, 1);
+    HYPRE_StructPFMGSetNumPostRelax(pfmg_, 1);
+    if (singular_) {
+      // As for BoomerAMG: the V-cycle of a singular system returns some constant with its
+      // correction, which CG cannot control; with unequal spacings PFMG-CG then stops early
+      // (16^3 all-Neumann, spacings 1 : 0.75 : 2: residual 1e-3 after 6 iterations, reported
+      // as converged). Removing the output's mean keeps CG in the range.
+      HYPRE_StructVectorCreate(comm_, grid_, &ones_);
+      HYPRE_StructVectorInitialize(ones_);
+      HYPRE_StructVectorAssemble(ones_);
+      hypre_StructVectorSetConstantValues(reinterpret_cast<hypre_StructVector*>(ones_), 1.0);
+      rows_ = hypre_StructInnerProd(reinterpret_cast<hypre_StructVector*>(ones_),
+                                    reinterpret_cast<hypre_StructVector*>(ones_));
+      HYPRE_StructPCGSetPrecond(pcg_, mean_free_vcycle, vcycle_setup,
+                                reinterpret_cast<HYPRE_StructSolver>(this));
+    } else {
+      HYPRE_StructPCGSetPrecond(pcg_, HYPRE_StructPFMGSolve, HYPRE_StructPFMGSetup, pfmg_);
+    }
+  }
   // Setup needs the vectors assembled (their values are set per solve).
   HYPRE_StructVectorAssemble(b_);
   HYPRE_StructVectorAssemble(x_);
   HYPRE_StructPCGSetup(pcg_, a_, b_, x_);
 }
 
+HYPRE_Int StructPcgSolver::mean_free_vcycle(HYPRE_StructSolver self, HYPRE_StructMatrix a,
+                                            HYPRE_StructVector r, HYPRE_StructVector z) {
+  const auto* s = reinterpret_cast<const StructPcgSolver*>(self);
+  const HYPRE_Int err = HYPRE_StructPFMGSolve(s->pfmg_, a, r, z);
+  auto* ones = reinterpret_cast<hypre_StructVector*>(s->ones_);
+  auto* out = reinterpret_cast<hypre_StructVector*>(z);
+  hypre_StructAxpy(-hypre_StructInnerProd(ones, out) / s->rows_, ones, out);
+  return err;
+}
+
+HYPRE_Int StructPcgSolver::vcycle_setup(HYPRE_StructSolver self, HYPRE_StructMatrix a,
+                                        HYPRE_StructVector r, HYPRE_StructVector z) {
+  return HYPRE_StructPFMGSetup(reinterpret_cast<const StructPcgSolver*>(self)->pfmg_, a, r, z);
+}
+
 StructPcgSolver::~StructPcgSolver() {
+  if (ones_) HYPRE_StructVectorDestroy(ones_);
   if (pcg_) HYPRE_StructPCGDestroy(pcg_);
   if (pfmg_) HYPRE_StructPFMGDestroy(pfmg_);
   if (x_) HYPRE_StructVectorDestroy(x_);
@@ -97,14 +144,40 @@ StructPcgSolver::~StructPcgSolver() {
   if (grid_) HYPRE_StructGridDestroy(grid_);
 }
 
-SolveResult StructPcgSolver::solve(const CellField& b, CellField& x) {
-  std::array<HYPRE_Int, 3> lo{}, hi{};
-  extents(local_, lo, hi);
-  pack(b, local_, b_buf_);
-  if (singular_) remove_mean(b_buf_, rows_, comm_);
-  pack(x, local_, x_buf_);
-  HYPRE_StructVectorSetBoxValues(b_, lo.data(), hi.data(), b_buf_.data());
-  HYPRE_StructVectorSetBoxValues(x_, lo.data(), hi.data(), x_buf_.data());
+namespace {
+
+// The mean over all ranks of the field's values on the boxes.
+double mean(const PatchField& f, const std::vector<Box>& boxes, MPI_Comm comm) {
+  double local[2] = {0, 0}, sum[2] = {0, 0};
+  for (std::size_t p = 0; p < boxes.size(); ++p) {
+    for_each_cell(boxes[p], [&](int i, int j, int k) { local[0] += f[p](i, j, k); });
+    local[1] += static_cast<double>(boxes[p].num_cells());
+  }
+  MPI_Allreduce(local, sum, 2, MPI_DOUBLE, MPI_SUM, comm);
+  return sum[0] / sum[1];
+}
+
+void subtract(PatchField& f, const std::vector<Box>& boxes, double value) {
+  for (std::size_t p = 0; p < boxes.size(); ++p)
+    for_each_cell(boxes[p], [&](int i, int j, int k) { f[p](i, j, k) -= value; });
+}
+
+}  // namespace
+
+// The values go to and from hypre straight from the fields' storage (SetBoxValues2 reads a box
+// out of a larger array: the patch with its ghosts), so no copy of the unknowns is kept.
+SolveResult StructPcgSolver::solve(PatchField& b, PatchField& x) {
+  std::array<HYPRE_Int, 3> lo{}, hi{}, glo{}, ghi{};
+  if (singular_) subtract(b, local_, mean(b, local_, comm_));
+  for (std::size_t p = 0; p < local_.size(); ++p) {
+    extents(local_[p], lo, hi);
+    extents(b[p].grown(), glo, ghi);
+    HYPRE_StructVectorSetBoxValues2(b_, lo.data(), hi.data(), glo.data(), ghi.data(),
+                                    b[p].data().data());
+    extents(x[p].grown(), glo, ghi);
+    HYPRE_StructVectorSetBoxValues2(x_, lo.data(), hi.data(), glo.data(), ghi.data(),
+                                    x[p].data().data());
+  }
   HYPRE_StructVectorAssemble(b_);
   HYPRE_StructVectorAssemble(x_);
 
@@ -115,10 +188,13 @@ SolveResult StructPcgSolver::solve(const CellField& b, CellField& x) {
   r.iterations = it;
   HYPRE_StructPCGGetFinalRelativeResidualNorm(pcg_, &r.relative_residual);
 
-  HYPRE_StructVectorGetBoxValues(x_, lo.data(), hi.data(), x_buf_.data());
-  if (singular_) remove_mean(x_buf_, rows_, comm_);
-  std::size_t n = 0;
-  for_each_cell(local_, [&](int i, int j, int k) { x(i, j, k) = x_buf_[n++]; });
+  for (std::size_t p = 0; p < local_.size(); ++p) {
+    extents(local_[p], lo, hi);
+    extents(x[p].grown(), glo, ghi);
+    HYPRE_StructVectorGetBoxValues2(x_, lo.data(), hi.data(), glo.data(), ghi.data(),
+                                    x[p].data().data());
+  }
+  if (singular_) subtract(x, local_, mean(x, local_, comm_));
   return r;
 }
 

@@ -9,26 +9,34 @@ namespace urosim::fluid {
 
 class StructPcgSolver final : public LinearSolver {
  public:
-  StructPcgSolver(const Decomposition& dec, const Box& local, StencilProblem problem,
+  StructPcgSolver(const Decomposition& dec, const std::vector<Box>& local, StencilProblem problem,
                   SolverOptions options);
   ~StructPcgSolver() override;
   StructPcgSolver(const StructPcgSolver&) = delete;
   StructPcgSolver& operator=(const StructPcgSolver&) = delete;
 
-  SolveResult solve(const CellField& b, CellField& x) override;
+  SolveResult solve(PatchField& b, PatchField& x) override;
   bool singular() const override { return singular_; }
 
  private:
   MPI_Comm comm_;
-  Box local_;
-  double rows_ = 0;
+  std::vector<Box> local_;
   bool singular_ = true;
-  std::vector<double> b_buf_, x_buf_;
   HYPRE_StructGrid grid_ = nullptr;
   HYPRE_StructStencil stencil_ = nullptr;
   HYPRE_StructMatrix a_ = nullptr;
   HYPRE_StructVector b_ = nullptr, x_ = nullptr;
   HYPRE_StructSolver pcg_ = nullptr, pfmg_ = nullptr;
+  HYPRE_StructVector ones_ = nullptr;  // the null space of a singular system
+  double rows_ = 0;
+
+  // The preconditioner of a singular system: one PFMG cycle, then the output's mean removed.
+  // `self` is this solver (hypre hands the precond_data back untouched); the object is
+  // non-copyable, so the pointer stays valid.
+  static HYPRE_Int mean_free_vcycle(HYPRE_StructSolver self, HYPRE_StructMatrix a,
+                                    HYPRE_StructVector r, HYPRE_StructVector z);
+  static HYPRE_Int vcycle_setup(HYPRE_StructSolver self, HYPRE_StructMatrix a,
+                                HYPRE_StructVector r, HYPRE_StructVector z);
 };
 
 }  // namespace urosim::fluid

@@ -56,15 +56,15 @@ void taylor_green(const NavierStokes& ns, const FluidSetup& s, Summary& summary)
   const double f = std::exp(-2 * ns.properties().nu() * k * k * ns.state().time);
   double err = 0, sum2 = 0;
   const auto& u = ns.state().u;
-  for_each_cell(u[0].box(), [&](int i, int j, int kk) {
+  for_each_value(u[0], [&](int i, int j, int, double v) {
     const double x = g.face(0, i) - g.lower[0], y = g.centre(1, j) - g.lower[1];
-    const double e = u[0](i, j, kk) + big_u * std::cos(k * x) * std::sin(k * y) * f;
+    const double e = v + big_u * std::cos(k * x) * std::sin(k * y) * f;
     err = std::max(err, std::abs(e));
     sum2 += e * e;
   });
-  for_each_cell(u[1].box(), [&](int i, int j, int kk) {
+  for_each_value(u[1], [&](int i, int j, int, double v) {
     const double x = g.centre(0, i) - g.lower[0], y = g.face(1, j) - g.lower[1];
-    const double e = u[1](i, j, kk) - big_u * std::sin(k * x) * std::cos(k * y) * f;
+    const double e = v - big_u * std::sin(k * x) * std::cos(k * y) * f;
     err = std::max(err, std::abs(e));
     sum2 += e * e;
   });
@@ -89,11 +89,10 @@ void plane_poiseuille(const NavierStokes& ns, Summary& summary) {
   const double height = g.upper[w] - g.lower[w], mu = ns.properties().viscosity;
   const double centre = gradient * height * height / (8 * mu);
   double err = 0;
-  const CellField& u = ns.state().u[d];
-  for_each_cell(u.box(), [&](int i, int j, int k) {
+  for_each_value(ns.state().u[d], [&](int i, int j, int k, double v) {
     const std::array<int, 3> idx{i, j, k};
     const double y = g.centre(w, idx[w]) - g.lower[w];
-    err = std::max(err, std::abs(u(i, j, k) - gradient * y * (height - y) / (2 * mu)));
+    err = std::max(err, std::abs(v - gradient * y * (height - y) / (2 * mu)));
   });
   summary.result("velocity_relative_error", max_all(err, ns.decomposition().comm()) / centre);
   const double h = g.h(w);
@@ -125,14 +124,13 @@ void square_duct(const NavierStokes& ns, Summary& summary) {
 
 // The line average over the span (periodic) direction of f at index `at` of direction `fixed`,
 // as a function of the index along `along`.
-std::vector<double> profile(const CellField& f, int along, int n_along, int fixed, int at, int span,
+std::vector<double> profile(const PatchField& f, int along, int n_along, int fixed, int at,
                             int n_span, MPI_Comm comm) {
   std::vector<double> local(n_along, 0.0), out(n_along, 0.0);
-  for_each_cell(f.box(), [&](int i, int j, int k) {
+  for_each_value(f, [&](int i, int j, int k, double v) {
     const std::array<int, 3> idx{i, j, k};
-    if (idx[fixed] == at && idx[along] < n_along) local[idx[along]] += f(i, j, k) / n_span;
+    if (idx[fixed] == at && idx[along] < n_along) local[idx[along]] += v / n_span;
   });
-  (void)span;
   MPI_Allreduce(local.data(), out.data(), n_along, MPI_DOUBLE, MPI_SUM, comm);
   return out;
 }
@@ -186,7 +184,7 @@ void ghia_cavity(const NavierStokes& ns, Summary& summary) {
   const MPI_Comm comm = ns.decomposition().comm();
   const auto& u = ns.state().u;
   // u_t on the vertical centre line (t-faces at the middle), against y from the fixed wall.
-  const auto ut = profile(u[t], n, g.cells[n], t, g.cells[t] / 2, span, g.cells[span], comm);
+  const auto ut = profile(u[t], n, g.cells[n], t, g.cells[t] / 2, g.cells[span], comm);
   std::vector<double> s{0.0}, vals{0.0};
   for (int j = 0; j < g.cells[n]; ++j) {
     s.push_back((g.centre(n, j) - g.lower[n]) / (g.upper[n] - g.lower[n]));
@@ -198,7 +196,7 @@ void ghia_cavity(const NavierStokes& ns, Summary& summary) {
   for (std::size_t i = 0; i < gy.size(); ++i)
     eu = std::max(eu, std::abs(interpolate(s, vals, gy[i]) - gu[i]));
   // u_n on the horizontal centre line (n-faces at the middle).
-  const auto un = profile(u[n], t, g.cells[t], n, g.cells[n] / 2, span, g.cells[span], comm);
+  const auto un = profile(u[n], t, g.cells[t], n, g.cells[n] / 2, g.cells[span], comm);
   s.assign({0.0});
   vals.assign({0.0});
   for (int i = 0; i < g.cells[t]; ++i) {
@@ -242,10 +240,9 @@ double flow_rate(const NavierStokes& ns, int d, double at) {
                               g.periodic[d] ? g.cells[d] - 1 : g.cells[d]);
   const double area = g.cell_volume() / g.h(d);
   double q = 0;
-  const CellField& u = ns.state().u[d];
-  for_each_cell(u.box(), [&](int i, int j, int k) {
+  for_each_value(ns.state().u[d], [&](int i, int j, int k, double v) {
     const std::array<int, 3> idx{i, j, k};
-    if (idx[d] == face) q += u(i, j, k) * area;
+    if (idx[d] == face) q += v * area;
   });
   double all = 0;
   MPI_Allreduce(&q, &all, 1, MPI_DOUBLE, MPI_SUM, ns.decomposition().comm());

@@ -67,18 +67,18 @@ Outcome solve_mode(const std::array<Axis, 3>& ax, std::array<int, 3> dims = {0, 
   problem.extent = {{0, 0, 0}, {ax[0].cells, ax[1].cells, ax[2].cells}};
   problem.spacing = {ax[0].h(), ax[1].h(), ax[2].h()};
   problem.ghost = [ax](int f, int, int, int) { return ax[f / 2].rule(); };
-  auto solver = make_linear_solver(SolverMethod::kBoomerAmgPcg, dec, dec.local(), problem,
+  auto solver = make_linear_solver(SolverMethod::kBoomerAmgPcg, dec, dec.patches(), problem,
                                    {.tolerance = 1e-12, .max_iterations = 500});
   const double lambda = ax[0].lambda() + ax[1].lambda() + ax[2].lambda();
-  CellField rhs(dec.local(), 1), p(dec.local(), 1);
+  PatchField rhs(dec.patches(), 1), p(dec.patches(), 1);
   auto u = [&](int i, int j, int k) { return ax[0].value(i) * ax[1].value(j) * ax[2].value(k); };
-  for_each_cell(dec.local(), [&](int i, int j, int k) { rhs(i, j, k) = -lambda * u(i, j, k); });
+  for_each_cell(dec.local(), [&](int i, int j, int k) { rhs[0](i, j, k) = -lambda * u(i, j, k); });
   Outcome o;
   o.result = solver->solve(rhs, p);
   o.singular = solver->singular();
   double err = 0;
   for_each_cell(dec.local(), [&](int i, int j, int k) {
-    err = std::max(err, std::abs(p(i, j, k) - u(i, j, k)));
+    err = std::max(err, std::abs(p[0](i, j, k) - u(i, j, k)));
   });
   o.max_error = global_max(err);
   return o;
@@ -136,24 +136,24 @@ TEST(BoomerAmgSolver, MatchesPfmgWithPerRowGhostRules) {
     return f == 5 && j < half ? GhostRule::kDirichlet : GhostRule::kNeumann;
   };
   // Smooth but no eigenfunction: products and sums of unrelated modes.
-  CellField rhs(dec.local(), 1);
+  PatchField rhs(dec.patches(), 1);
   for_each_cell(dec.local(), [&](int i, int j, int k) {
     const double x = (i + 0.5) / cells[0], y = (j + 0.5) / cells[1], z = (k + 0.5) / cells[2];
-    rhs(i, j, k) = std::sin(2 * M_PI * x) * std::cos(1.3 * y + 0.4) + std::exp(z) * y * (1 - y) +
-                   0.5 * std::cos(3.1 * x * z);
+    rhs[0](i, j, k) = std::sin(2 * M_PI * x) * std::cos(1.3 * y + 0.4) + std::exp(z) * y * (1 - y) +
+                      0.5 * std::cos(3.1 * x * z);
   });
-  std::array<CellField, 2> x{CellField(dec.local(), 1), CellField(dec.local(), 1)};
+  std::array<PatchField, 2> x{PatchField(dec.patches(), 1), PatchField(dec.patches(), 1)};
   const std::array<SolverMethod, 2> methods{SolverMethod::kPfmgPcg, SolverMethod::kBoomerAmgPcg};
   for (int s = 0; s < 2; ++s) {
-    auto solver = make_linear_solver(methods[s], dec, dec.local(), problem,
+    auto solver = make_linear_solver(methods[s], dec, dec.patches(), problem,
                                      {.tolerance = 1e-12, .max_iterations = 500});
     EXPECT_FALSE(solver->singular());
     EXPECT_LT(solver->solve(rhs, x[s]).relative_residual, 1e-12);
   }
   double diff = 0, size = 0;
   for_each_cell(dec.local(), [&](int i, int j, int k) {
-    diff = std::max(diff, std::abs(x[0](i, j, k) - x[1](i, j, k)));
-    size = std::max(size, std::abs(x[0](i, j, k)));
+    diff = std::max(diff, std::abs(x[0][0](i, j, k) - x[1][0](i, j, k)));
+    size = std::max(size, std::abs(x[0][0](i, j, k)));
   });
   EXPECT_GT(global_max(size), 1e-2);  // a solution worth comparing
   EXPECT_LT(global_max(diff), 1e-9);
@@ -168,16 +168,16 @@ TEST(BoomerAmgSolver, WarmStartFromTheSolution) {
   problem.extent = {{0, 0, 0}, {12, 12, 12}};
   problem.spacing = {ax[0].h(), ax[1].h(), ax[2].h()};
   problem.ghost = [ax](int f, int, int, int) { return ax[f / 2].rule(); };
-  auto solver = make_linear_solver(SolverMethod::kBoomerAmgPcg, dec, dec.local(), problem,
+  auto solver = make_linear_solver(SolverMethod::kBoomerAmgPcg, dec, dec.patches(), problem,
                                    {.tolerance = 1e-8, .max_iterations = 100});
   const double lambda = ax[0].lambda() + ax[1].lambda() + ax[2].lambda();
-  CellField rhs(dec.local(), 0), p(dec.local(), 0);
+  PatchField rhs(dec.patches(), 0), p(dec.patches(), 0);
   for_each_cell(dec.local(), [&](int i, int j, int k) {
-    p(i, j, k) = ax[0].value(i) * ax[1].value(j) * ax[2].value(k);
-    rhs(i, j, k) = -lambda * p(i, j, k);
+    p[0](i, j, k) = ax[0].value(i) * ax[1].value(j) * ax[2].value(k);
+    rhs[0](i, j, k) = -lambda * p[0](i, j, k);
   });
   const auto cold_start = [&] {
-    CellField zero(dec.local(), 0);
+    PatchField zero(dec.patches(), 0);
     return solver->solve(rhs, zero).iterations;
   }();
   const auto warm = solver->solve(rhs, p);
@@ -185,16 +185,20 @@ TEST(BoomerAmgSolver, WarmStartFromTheSolution) {
   EXPECT_GT(cold_start, warm.iterations);
 }
 
-// Rows missing from every rank's box (rank 0 drops its top layer in z) cannot be numbered: the
-// constructor says so on every rank, so no rank is left waiting in a collective.
-TEST(BoomerAmgSolver, RejectsBoxesThatDoNotTileTheExtent) {
+// Rows given twice (rank 0 lists its box twice), or rows outside the extent (the ranks at the top
+// in z reach one layer beyond it), cannot be numbered: the constructor says so on every rank,
+// so no rank is left waiting in a collective.
+TEST(BoomerAmgSolver, RejectsBoxesThatOverlapOrLeaveTheExtent) {
   const Decomposition dec(MPI_COMM_WORLD, {8, 8, 8}, {false, false, false});
   StencilProblem problem;
   problem.extent = {{0, 0, 0}, {8, 8, 8}};
   problem.ghost = [](int, int, int, int) { return GhostRule::kNeumann; };
-  Box local = dec.local();
-  if (dec.rank() == 0) local.hi[2] -= 1;
-  EXPECT_THROW(make_linear_solver(SolverMethod::kBoomerAmgPcg, dec, local, problem), InputError);
+  std::vector<Box> twice{dec.local()};
+  if (dec.rank() == 0) twice.push_back(dec.local());
+  EXPECT_THROW(make_linear_solver(SolverMethod::kBoomerAmgPcg, dec, twice, problem), InputError);
+  Box beyond = dec.local();
+  if (beyond.hi[2] == 8) beyond.hi[2] += 1;
+  EXPECT_THROW(make_linear_solver(SolverMethod::kBoomerAmgPcg, dec, {beyond}, problem), InputError);
 }
 
 }  // namespace

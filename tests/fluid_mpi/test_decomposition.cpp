@@ -1,5 +1,5 @@
-// The grid's decomposition over the ranks (fluid/decomposition.hpp) and the ghost exchange
-// (fluid/cell_field.hpp), on whatever number of ranks ctest starts.
+// The grid's whole-box decomposition over the ranks (fluid/decomposition.hpp) and the ghost
+// exchange (fluid/ghost_exchange.hpp), on whatever number of ranks ctest starts.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,6 +7,8 @@
 #include "common/error.hpp"
 #include "fluid/cell_field.hpp"
 #include "fluid/decomposition.hpp"
+#include "fluid/ghost_exchange.hpp"
+#include "fluid/grid.hpp"
 
 namespace urosim::fluid {
 namespace {
@@ -17,43 +19,70 @@ int nranks() {
   return n;
 }
 
-// The boxes tile the grid: every cell in exactly one box, parts along a direction differing by at
-// most one cell, and each face neighbour's box adjacent across that face (or wrapped).
+bool same_box(const Box& a, const Box& b) {
+  return a.lo == b.lo && a.hi == b.hi;
+}
+
+// The patches tile the grid: one per rank, patch r owned by rank r, every cell in exactly one
+// patch, parts along a direction differing by at most one cell, and across each face of a patch
+// (wrapped across a periodic face) the patch of the process grid's next rank, adjacent there and
+// spanning the same cells in the other two directions.
 TEST(Decomposition, BoxesTileTheGridUnevenly) {
   const std::array<int, 3> cells{13, 7, 10};
   const Decomposition dec(MPI_COMM_WORLD, cells, {true, false, false});
-  long total = 0;
+  EXPECT_FALSE(dec.reduced());
+  EXPECT_EQ(dec.dims()[0] * dec.dims()[1] * dec.dims()[2], dec.size());
+  const auto& all = dec.all_patches();
+  ASSERT_EQ(static_cast<int>(all.size()), dec.size());
   for (int r = 0; r < dec.size(); ++r)
-    total += dec.box_of(r).num_cells();
+    EXPECT_EQ(dec.owner(r), r);
+  ASSERT_EQ(dec.patches().size(), 1u);
+  EXPECT_TRUE(same_box(dec.patches()[0], all[dec.rank()]));
+  EXPECT_TRUE(same_box(dec.local(), all[dec.rank()]));
+  EXPECT_EQ(dec.active_cells(), 13L * 7 * 10);
+  long total = 0;
+  for (const Box& b : all)
+    total += b.num_cells();
   EXPECT_EQ(total, 13L * 7 * 10);
   for (int i = 0; i < cells[0]; ++i)
     for (int j = 0; j < cells[1]; ++j)
       for (int k = 0; k < cells[2]; ++k) {
         int owners = 0;
-        for (int r = 0; r < dec.size(); ++r)
-          owners += dec.box_of(r).contains(i, j, k);
+        for (const Box& b : all)
+          owners += b.contains(i, j, k);
         ASSERT_EQ(owners, 1) << i << " " << j << " " << k;
       }
   for (int d = 0; d < 3; ++d) {
     int smallest = 1 << 30, largest = 0;
-    for (int r = 0; r < dec.size(); ++r) {
-      smallest = std::min(smallest, dec.box_of(r).size(d));
-      largest = std::max(largest, dec.box_of(r).size(d));
+    for (const Box& b : all) {
+      smallest = std::min(smallest, b.size(d));
+      largest = std::max(largest, b.size(d));
     }
     EXPECT_LE(largest - smallest, 1) << "direction " << d;
     const Box& me = dec.local();
     for (int side = 0; side < 2; ++side) {
-      const int n = dec.neighbour(d, side);
-      const bool edge = side == 0 ? dec.at_lower(d) : dec.at_upper(d);
-      if (!dec.periodic()[d] && edge) {
-        EXPECT_EQ(n, MPI_PROC_NULL);
+      // The first cell beyond the face, wrapped; none beyond a wall.
+      std::array<int, 3> beyond = me.lo;
+      beyond[d] = side == 0 ? me.lo[d] - 1 : me.hi[d];
+      const bool wall = beyond[d] < 0 || beyond[d] >= cells[d];
+      if (wall && !dec.periodic()[d]) {
+        EXPECT_FALSE(dec.active(beyond[0], beyond[1], beyond[2]));
         continue;
       }
-      ASSERT_NE(n, MPI_PROC_NULL);
-      const Box& other = dec.box_of(n);
+      beyond[d] = (beyond[d] + cells[d]) % cells[d];
+      int n = -1;
+      for (int r = 0; r < dec.size(); ++r)
+        if (all[r].contains(beyond[0], beyond[1], beyond[2])) n = r;
+      ASSERT_GE(n, 0) << "direction " << d << " side " << side;
+      const Box& other = all[n];
       const int mine = side == 0 ? me.lo[d] : me.hi[d];
       const int theirs = side == 0 ? other.hi[d] : other.lo[d];
       EXPECT_EQ((theirs - mine + cells[d]) % cells[d], 0) << "direction " << d << " side " << side;
+      for (int e = 0; e < 3; ++e)
+        if (e != d) {
+          EXPECT_EQ(other.lo[e], me.lo[e]) << "direction " << d << " side " << side;
+          EXPECT_EQ(other.hi[e], me.hi[e]) << "direction " << d << " side " << side;
+        }
     }
   }
 }
@@ -74,33 +103,62 @@ TEST(Decomposition, RejectsAGridTooSmallForTheRanks) {
 }
 
 // After the exchange every ghost inside the grid, or across a periodic face, holds its owner's
-// value; ghosts beyond a wall keep what they had.
+// value; ghosts beyond a wall keep what they had. For the cells and for the faces of each
+// direction (a wall direction has one face more than cells), one and two ghost layers.
 TEST(Decomposition, GhostExchangeFillsFacesEdgesAndCorners) {
   const std::array<int, 3> cells{9, 8, 6};
   const Decomposition dec(MPI_COMM_WORLD, cells, {true, false, true});
-  CellField f(dec.local(), 2);
   auto code = [&](int i, int j, int k) { return 1.0 + i + 100.0 * j + 10000.0 * k; };
-  const Box& b = dec.local();
-  for (int k = b.lo[2]; k < b.hi[2]; ++k)
-    for (int j = b.lo[1]; j < b.hi[1]; ++j)
-      for (int i = b.lo[0]; i < b.hi[0]; ++i)
-        f(i, j, k) = code(i, j, k);
-  exchange_ghosts(f, dec);
-  const Box& g = f.grown();
-  int checked = 0;
-  for (int k = g.lo[2]; k < g.hi[2]; ++k)
-    for (int j = g.lo[1]; j < g.hi[1]; ++j)
-      for (int i = g.lo[0]; i < g.hi[0]; ++i) {
-        if (b.contains(i, j, k)) continue;
-        if (j < 0 || j >= cells[1]) {  // beyond the walls of y
-          EXPECT_EQ(f(i, j, k), 0.0);
-          continue;
+  const double sentinel = -0.5;
+  for (Centring c : {Centring::kCell, Centring::kFaceX, Centring::kFaceY, Centring::kFaceZ})
+    for (int ghosts : {1, 2}) {
+      const int fd = static_cast<int>(c);  // the face direction, -1 for the cells
+      // The global index range of the centring: one face more across a wall.
+      std::array<int, 3> extent = cells;
+      if (fd >= 0 && !dec.periodic()[fd]) extent[fd] += 1;
+      const std::vector<Box> boxes = centred_boxes(dec, c);
+      ASSERT_EQ(boxes.size(), 1u);
+      Box expected = dec.local();
+      if (fd >= 0 && !dec.periodic()[fd] && expected.hi[fd] == cells[fd]) expected.hi[fd] += 1;
+      EXPECT_TRUE(same_box(boxes[0], expected)) << "centring " << fd;
+      PatchField f(boxes, ghosts);
+      ASSERT_EQ(f.size(), 1u);
+      std::fill(f[0].data().begin(), f[0].data().end(), sentinel);
+      assign(f, code);
+      const GhostExchange exchange(dec, c, ghosts);
+      exchange.fill(f);
+      const Box& b = f[0].box();
+      long checked = 0, walls = 0;
+      for_each_cell(f[0].grown(), [&](int i, int j, int k) {
+        const double v = f[0](i, j, k);
+        if (b.contains(i, j, k)) {
+          EXPECT_EQ(v, code(i, j, k));
+          return;
         }
-        const int wi = (i + cells[0]) % cells[0], wk = (k + cells[2]) % cells[2];
-        EXPECT_EQ(f(i, j, k), code(wi, j, wk)) << i << " " << j << " " << k;
+        std::array<int, 3> w{i, j, k};
+        bool inside = true;
+        for (int d = 0; d < 3; ++d) {
+          if (dec.periodic()[d])
+            w[d] = (w[d] + extent[d]) % extent[d];
+          else if (w[d] < 0 || w[d] >= extent[d])
+            inside = false;
+        }
+        if (!inside) {  // beyond the walls of y
+          EXPECT_EQ(v, sentinel) << "centring " << fd << " ghosts " << ghosts << ": " << i << " "
+                                 << j << " " << k;
+          ++walls;
+          return;
+        }
+        EXPECT_EQ(v, code(w[0], w[1], w[2]))
+            << "centring " << fd << " ghosts " << ghosts << ": " << i << " " << j << " " << k;
         ++checked;
+      });
+      EXPECT_GT(checked, 0);
+      // A patch at a wall of y has ghosts beyond it.
+      if (b.lo[1] == 0 || b.hi[1] >= cells[1]) {
+        EXPECT_GT(walls, 0);
       }
-  EXPECT_GT(checked, 0);
+    }
 }
 
 }  // namespace

@@ -66,8 +66,13 @@ double value(int f, int i, int j, int k) {
 // face, where the first face stands for the last).
 Box face_box(const Decomposition& dec, int d) {
   Box b = dec.local();
-  if (!dec.periodic()[d] && dec.at_upper(d)) b.hi[d] += 1;
+  if (!dec.periodic()[d] && b.hi[d] == dec.cells()[d]) b.hi[d] += 1;
   return b;
+}
+
+// A field over one box (a whole-box decomposition's patch).
+PatchField over(const Box& b, int ghosts) {
+  return PatchField(std::vector<Box>{b}, ghosts);
 }
 
 std::array<int, 3> face_extent(const Decomposition& dec, int d) {
@@ -76,16 +81,16 @@ std::array<int, 3> face_extent(const Decomposition& dec, int d) {
   return e;
 }
 
-void fill(CellField& f, int id) {
-  for_each_cell(f.box(), [&](int i, int j, int k) { f(i, j, k) = value(id, i, j, k); });
+void fill(PatchField& f, int id) {
+  assign(f, [&](int i, int j, int k) { return value(id, i, j, k); });
 }
 
 /// The fields of a 13 x 7 x 5 grid (walls in x and z, periodic in y): a cell field and the two
 /// face components that differ from it in extent. Filled with value(), or with a sentinel.
 struct Fields {
-  CellField p, ux, uz;
+  PatchField p, ux, uz;
   explicit Fields(const Decomposition& dec)
-      : p(dec.local(), 1), ux(face_box(dec, 0), 1), uz(face_box(dec, 2), 2) {}
+      : p(dec.patches(), 1), ux(over(face_box(dec, 0), 1)), uz(over(face_box(dec, 2), 2)) {}
   std::vector<CheckpointField> list(const Decomposition& dec) {
     return {
         {"p", &p, dec.cells()}, {"ux", &ux, face_extent(dec, 0)}, {"uz", &uz, face_extent(dec, 2)}};
@@ -97,15 +102,16 @@ struct Fields {
   }
 };
 
-/// Every cell of f's box holds value(id) bit for bit; the ghosts still hold `ghost`.
-void expect_values(const CellField& f, int id, double ghost, const char* name) {
+/// Every cell of f's patches holds value(id) bit for bit; the ghosts still hold `ghost`.
+void expect_values(const PatchField& pf, int id, double ghost, const char* name) {
   long wrong = 0, ghosts_touched = 0;
-  for_each_cell(f.grown(), [&](int i, int j, int k) {
-    if (f.box().contains(i, j, k))
-      wrong += bits(f(i, j, k)) != bits(value(id, i, j, k));
-    else
-      ghosts_touched += bits(f(i, j, k)) != bits(ghost);
-  });
+  for (const CellField& f : pf)
+    for_each_cell(f.grown(), [&](int i, int j, int k) {
+      if (f.box().contains(i, j, k))
+        wrong += bits(f(i, j, k)) != bits(value(id, i, j, k));
+      else
+        ghosts_touched += bits(f(i, j, k)) != bits(ghost);
+    });
   EXPECT_EQ(wrong, 0) << name;
   EXPECT_EQ(ghosts_touched, 0) << name;
 }
@@ -117,8 +123,9 @@ void expect_fields(Fields& f, double ghost) {
 }
 
 void set_all(Fields& f, double v) {
-  for (CellField* c : {&f.p, &f.ux, &f.uz})
-    std::fill(c->data().begin(), c->data().end(), v);
+  for (PatchField* pf : {&f.p, &f.ux, &f.uz})
+    for (CellField& c : *pf)
+      std::fill(c.data().begin(), c.data().end(), v);
 }
 
 const std::array<int, 3> kCells{13, 7, 5};
@@ -240,13 +247,13 @@ TEST_F(GridIo, CheckpointIsDecompositionIndependent) {
 TEST_F(GridIo, CheckpointErrorsNameTheFileAndWhatWasExpected) {
   const fs::path file = dir_ / "cp.h5";
   const Decomposition dec(MPI_COMM_WORLD, kCells, kPeriodic);
-  CellField u(dec.local(), 0);
+  PatchField u(dec.patches(), 0);
   fill(u, 0);
   write_checkpoint(file, dec, {{"u", &u, dec.cells()}}, {{"time", 1.0}});
 
   // Another grid: one cell more in x.
   const Decomposition wider(MPI_COMM_WORLD, {14, 7, 5}, kPeriodic);
-  CellField v(wider.local(), 0);
+  PatchField v(wider.patches(), 0);
   std::map<std::string, double> scalars;
   std::string e = input_error([&] {
     read_checkpoint(file, wider, {{"u", &v, wider.cells()}}, scalars);
@@ -282,11 +289,21 @@ TEST_F(GridIo, CheckpointErrorsNameTheFileAndWhatWasExpected) {
 
 TEST_F(GridIo, CheckpointRejectsBoxesThatDoNotTileOnEveryRank) {
   const Decomposition dec(MPI_COMM_WORLD, kCells, kPeriodic);
-  // The last rank's box lacks the upper wall's faces: every rank throws, none waits in HDF5.
+  // The last rank's box reaches a face beyond the upper wall's: every rank throws, none waits in
+  // HDF5.
   Box b = face_box(dec, 0);
-  if (dec.rank() == dec.size() - 1 && dec.at_upper(0)) b.hi[0] -= 1;
-  CellField ux(b, 0);
+  if (dec.rank() == dec.size() - 1 && b.hi[0] == kCells[0] + 1) b.hi[0] += 1;
+  PatchField ux = over(b, 0);
   EXPECT_THROW(write_checkpoint(dir_ / "bad.h5", dec, {{"ux", &ux, face_extent(dec, 0)}}, {}),
+               std::logic_error);
+  // Rank 0 holds its patch twice: more cells than the extent (overlapping writes), on every rank.
+  std::vector<Box> boxes{dec.local()};
+  if (dec.rank() == 0) boxes.push_back(dec.local());
+  PatchField p(boxes, 0);
+  EXPECT_THROW(write_checkpoint(dir_ / "bad.h5", dec, {{"p", &p, dec.cells()}}, {}),
+               std::logic_error);
+  std::map<std::string, double> scalars;
+  EXPECT_THROW(read_checkpoint(dir_ / "bad.h5", dec, {{"p", &p, dec.cells()}}, scalars),
                std::logic_error);
 }
 
@@ -359,13 +376,13 @@ void check_written_file(const fs::path& h5) {
 
 TEST_F(GridIo, GridWriterWritesStepsThatTheHdf5ApiAndTheIndexAgreeOn) {
   const Decomposition dec(MPI_COMM_WORLD, kCells, kPeriodic);
-  CellField p(dec.local(), 1), ux(dec.local(), 0), uy(dec.local(), 0), uz(dec.local(), 0);
+  PatchField p(dec.patches(), 1), ux(dec.patches(), 0), uy(dec.patches(), 0), uz(dec.patches(), 0);
   auto set = [&](double t) {
     for_each_cell(dec.local(), [&](int i, int j, int k) {
-      p(i, j, k) = p_at(t, i, j, k);
-      ux(i, j, k) = p_at(t, i, j, k);
-      uy(i, j, k) = 2 * p_at(t, i, j, k);
-      uz(i, j, k) = 3 * p_at(t, i, j, k);
+      p[0](i, j, k) = p_at(t, i, j, k);
+      ux[0](i, j, k) = p_at(t, i, j, k);
+      uy[0](i, j, k) = 2 * p_at(t, i, j, k);
+      uz[0](i, j, k) = 3 * p_at(t, i, j, k);
     });
   };
   const std::vector<GridField> fields{{"p", {&p}}, {"u", {&ux, &uy, &uz}}};
@@ -415,10 +432,10 @@ TEST_F(GridIo, RanksWithoutCellsTakePart) {
   if (world_size() < 3) GTEST_SKIP() << "needs 3 ranks";
   const Decomposition dec(MPI_COMM_WORLD, {6, 5, 2}, {false, false, false}, {1, 1, world_size()},
                           0);
-  CellField p(dec.local(), 1);
+  PatchField p(dec.patches(), 1);
   fill(p, 0);
   write_checkpoint(dir_ / "cp.h5", dec, {{"p", &p, dec.cells()}}, {{"time", 2.0}});
-  CellField q(dec.local(), 1);
+  PatchField q(dec.patches(), 1);
   std::map<std::string, double> scalars;
   read_checkpoint(dir_ / "cp.h5", dec, {{"p", &q, dec.cells()}}, scalars);
   expect_values(q, 0, 0.0, "p");
@@ -450,7 +467,7 @@ TEST_F(GridIo, GridWriterRejectsAWrongBoxOnEveryRank) {
   GridWriter writer(dec, {0, 0, 0}, {1, 1, 1}, dir_, "bad");
   Box b = dec.local();
   if (dec.rank() == dec.size() - 1) b.hi[0] += 1;  // a face box, not the cells
-  CellField p(b, 0);
+  PatchField p = over(b, 0);
   EXPECT_THROW(writer.write(0.0, {{"p", {&p}}}), std::logic_error);
   EXPECT_EQ(writer.steps_written(), 0);
 }

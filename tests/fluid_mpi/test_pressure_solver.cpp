@@ -10,6 +10,8 @@
 #include <cmath>
 #include <functional>
 
+#include "fluid/grid.hpp"
+#include "common/error.hpp"
 #include "fluid/linear_solver.hpp"
 
 namespace urosim::fluid {
@@ -59,7 +61,7 @@ bool boomeramg_built() {
     p.extent = {{0, 0, 0}, {4, 4, 4}};
     p.shift = 1;
     p.ghost = [](int, int, int, int) { return GhostRule::kNeumann; };
-    make_linear_solver(SolverMethod::kBoomerAmgPcg, dec, dec.local(), p);
+    make_linear_solver(SolverMethod::kBoomerAmgPcg, dec, dec.patches(), p);
     return true;
   } catch (const std::exception&) {
     return false;
@@ -74,18 +76,18 @@ Outcome solve_mode(const std::array<Axis, 3>& ax, SolverMethod method = SolverMe
   problem.extent = {{0, 0, 0}, {ax[0].cells, ax[1].cells, ax[2].cells}};
   problem.spacing = {ax[0].h(), ax[1].h(), ax[2].h()};
   problem.ghost = [ax](int f, int, int, int) { return ax[f / 2].rule(); };
-  auto solver = make_linear_solver(method, dec, dec.local(), problem,
+  auto solver = make_linear_solver(method, dec, dec.patches(), problem,
                                    {.tolerance = 1e-12, .max_iterations = 500});
   const double lambda = ax[0].lambda() + ax[1].lambda() + ax[2].lambda();
-  CellField rhs(dec.local(), 1), p(dec.local(), 1);
+  PatchField rhs(dec.patches(), 1), p(dec.patches(), 1);
   auto u = [&](int i, int j, int k) { return ax[0].value(i) * ax[1].value(j) * ax[2].value(k); };
-  for_each_cell(dec.local(), [&](int i, int j, int k) { rhs(i, j, k) = -lambda * u(i, j, k); });
+  for_each_cell(dec.local(), [&](int i, int j, int k) { rhs[0](i, j, k) = -lambda * u(i, j, k); });
   Outcome o;
   o.result = solver->solve(rhs, p);
   o.singular = solver->singular();
   double err = 0;
   for_each_cell(dec.local(), [&](int i, int j, int k) {
-    err = std::max(err, std::abs(p(i, j, k) - u(i, j, k)));
+    err = std::max(err, std::abs(p[0](i, j, k) - u(i, j, k)));
   });
   MPI_Allreduce(&err, &o.max_error, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
   return o;
@@ -107,7 +109,18 @@ TEST(PressureSolver, AllNeumannSingularCaseIsHandled) {
                                 Axis{9, 3.0, Mode::kNeumann, 1}});
   EXPECT_TRUE(o.singular);
   EXPECT_LT(o.max_error, 1e-9);
+  EXPECT_LT(o.result.relative_residual, 1e-12);
   EXPECT_LT(o.result.iterations, 100);
+}
+
+// Unequal spacings, all-Neumann: without the mean-free preconditioner PFMG-CG stopped after 6
+// iterations at a residual of 1e-3 and called it converged.
+TEST(PressureSolver, SingularWithUnequalSpacingsReachesItsTolerance) {
+  const Outcome o = solve_mode({Axis{16, 1.0, Mode::kNeumann, 1}, Axis{16, 0.75, Mode::kNeumann, 1},
+                                Axis{16, 2.0, Mode::kNeumann, 1}});
+  EXPECT_TRUE(o.singular);
+  EXPECT_LT(o.result.relative_residual, 1e-12);
+  EXPECT_LT(o.max_error, 1e-9);
 }
 
 TEST(PressureSolver, DirichletOutletCase) {
@@ -128,16 +141,16 @@ TEST(PressureSolver, WarmStartFromTheSolution) {
   problem.extent = {{0, 0, 0}, {12, 12, 12}};
   problem.spacing = {ax[0].h(), ax[1].h(), ax[2].h()};
   problem.ghost = [ax](int f, int, int, int) { return ax[f / 2].rule(); };
-  auto solver = make_linear_solver(SolverMethod::kPfmgPcg, dec, dec.local(), problem,
+  auto solver = make_linear_solver(SolverMethod::kPfmgPcg, dec, dec.patches(), problem,
                                    {.tolerance = 1e-8, .max_iterations = 100});
   const double lambda = ax[0].lambda() + ax[1].lambda() + ax[2].lambda();
-  CellField rhs(dec.local(), 0), p(dec.local(), 0);
+  PatchField rhs(dec.patches(), 0), p(dec.patches(), 0);
   for_each_cell(dec.local(), [&](int i, int j, int k) {
-    p(i, j, k) = ax[0].value(i) * ax[1].value(j) * ax[2].value(k);
-    rhs(i, j, k) = -lambda * p(i, j, k);
+    p[0](i, j, k) = ax[0].value(i) * ax[1].value(j) * ax[2].value(k);
+    rhs[0](i, j, k) = -lambda * p[0](i, j, k);
   });
   const auto cold_start = [&] {
-    CellField zero(dec.local(), 0);
+    PatchField zero(dec.patches(), 0);
     return solver->solve(rhs, zero).iterations;
   }();
   const auto warm = solver->solve(rhs, p);
@@ -155,8 +168,9 @@ TEST(PressureSolver, ShiftedSystemWithFixedRows) {
   const Axis y{10, 1.0, Mode::kNeumann, 1}, z{8, 1.0, Mode::kPeriodic, 1};
   const Box extent{{0, 0, 0}, {n + 1, y.cells, z.cells}};
   const Decomposition dec(MPI_COMM_WORLD, {n, y.cells, z.cells}, {false, false, true});
-  Box local = dec.local();
-  if (dec.at_upper(0)) local.hi[0] += 1;  // the upper rank also holds the last node
+  // The upper rank also holds the last node: the face box of x.
+  const std::vector<Box> local{face_box(dec, dec.local(), 0)};
+  EXPECT_EQ(local[0].hi[0], dec.local().hi[0] == n ? n + 1 : dec.local().hi[0]);
   StencilProblem problem;
   problem.extent = extent;
   problem.spacing = {h, y.h(), z.h()};
@@ -171,14 +185,14 @@ TEST(PressureSolver, ShiftedSystemWithFixedRows) {
     const double sx = std::sin(M_PI / (2.0 * n));
     const double lambda = -4.0 / (h * h) * sx * sx + y.lambda() + z.lambda();
     auto u = [&](int i, int j, int k) { return std::sin(M_PI * i / n) * y.value(j) * z.value(k); };
-    CellField b(local, 1), x(local, 1);
-    for_each_cell(local, [&](int i, int j, int k) {
-      b(i, j, k) = (i == 0 || i == n) ? 0.0 : (alpha - lambda) * u(i, j, k);
+    PatchField b(local, 1), x(local, 1);
+    for_each_cell(local[0], [&](int i, int j, int k) {
+      b[0](i, j, k) = (i == 0 || i == n) ? 0.0 : (alpha - lambda) * u(i, j, k);
     });
     solver->solve(b, x);
     double err = 0, all = 0;
-    for_each_cell(local, [&](int i, int j, int k) {
-      err = std::max(err, std::abs(x(i, j, k) - u(i, j, k)));
+    for_each_cell(local[0], [&](int i, int j, int k) {
+      err = std::max(err, std::abs(x[0](i, j, k) - u(i, j, k)));
     });
     MPI_Allreduce(&err, &all, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
     EXPECT_LT(all, 1e-9);
@@ -201,6 +215,25 @@ TEST(PressureSolver, WallsAndAThinPeriodicDirection) {
     EXPECT_LT(o.max_error, 1e-9) << nz;
     EXPECT_LT(o.result.iterations, 100) << nz;
   }
+}
+
+}  // namespace
+}  // namespace urosim::fluid
+
+namespace urosim::fluid {
+namespace {
+
+// A rank that leaves out rows of the system (without `exists` saying so) is refused on every
+// rank, by both back ends: it would otherwise be solved as a different system.
+TEST(PressureSolver, MissingRowsAreRefused) {
+  const Decomposition dec(MPI_COMM_WORLD, {8, 8, 8}, {false, false, false});
+  StencilProblem problem;
+  problem.extent = {{0, 0, 0}, {8, 8, 8}};
+  problem.ghost = [](int, int, int, int) { return GhostRule::kNeumann; };
+  Box mine = dec.local();
+  if (dec.rank() == 0) mine.hi[2] -= 1;
+  for (auto method : {SolverMethod::kPfmgPcg, SolverMethod::kBoomerAmgPcg})
+    EXPECT_THROW(make_linear_solver(method, dec, {mine}, problem), InputError);
 }
 
 }  // namespace

@@ -23,6 +23,6 @@ set_tests_properties(bad_input PROPERTIES LABELS integration)
 # The fluid's bad input: the same check, the fluid under mpirun on 2 ranks.
 add_test(NAME bad_input_fluid
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/check_bad_input.sh
-                 "${MPIEXEC_EXECUTABLE} --oversubscribe --allow-run-as-root -np 2 $<TARGET_FILE:fluid>"
+                 "${MPIEXEC_EXECUTABLE} -q --oversubscribe --allow-run-as-root -np 2 $<TARGET_FILE:fluid>"
                  ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_fluid ${PROJECT_BINARY_DIR}/test_out/bad_input_fluid)
 set_tests_properties(bad_input_fluid PROPERTIES LABELS integration)

@@ -20,7 +20,7 @@ inline FluidRun run_fluid(const std::string& scene, const std::vector<std::strin
   std::filesystem::remove_all(r.out);
   std::filesystem::create_directories(r.out);
   std::string cmd =
-      shell_quote(UROSIM_MPIEXEC) + " --oversubscribe --allow-run-as-root -np " +
+      shell_quote(UROSIM_MPIEXEC) + " -q --oversubscribe --allow-run-as-root -np " +
       std::to_string(ranks) + " " + shell_quote((binary_dir() / "fluid" / "fluid").string()) + " " +
       shell_quote((source_dir() / scene).string()) + " --out " + shell_quote(r.out.string());
   for (const auto& s : sets)

@@ -1,6 +1,7 @@
 // The fluid solver against exact and published solutions (issue 4, tests 1-5; formulas in
 // validation.md, computed by fluid/verification.cpp from each scene's own parameters).
 #include <cmath>
+#include <fstream>
 
 #include "common/error.hpp"
 #include "fluid_run.hpp"
@@ -86,6 +87,35 @@ TEST(FluidVerification, CavityMatchesGhia) {
   EXPECT_LT(r.result("ghia_u_max_error"), 0.02);
   EXPECT_LT(r.result("ghia_v_max_error"), 0.02);
   expect_divergence_free(r);
+}
+
+}  // namespace
+}  // namespace urosim::testing
+
+namespace urosim::testing {
+namespace {
+
+// A run that blows up (here: the velocity passes a bound set low on purpose) stops with the
+// step, the face and the quantity named, status 3, summary failed, and fields.xdmf holding the
+// last good step, not the bad one.
+TEST(FluidVerification, ABlowUpStopsAndNamesWhereAndKeepsTheLastGoodFields) {
+  const auto r =
+      run_fluid("configs/cavity.yaml",
+                {"fluid.velocity_bound=0.5 cm/s", "fluid.grid.cells=[16,16,2]"}, "fluid_blow_up");
+  EXPECT_EQ(r.status, 3) << r.log;
+  EXPECT_EQ(r.summary["status"].as<std::string>(), "failed");
+  const std::string error = r.summary["error"].as<std::string>();
+  EXPECT_NE(error.find("blew up at step"), std::string::npos) << error;
+  EXPECT_NE(error.find("u_x = "), std::string::npos) << error;
+  EXPECT_NE(error.find("at face ("), std::string::npos) << error;
+  std::ifstream xdmf(r.out / "fields.xdmf");
+  const std::string text((std::istreambuf_iterator<char>(xdmf)), {});
+  const auto at = text.rfind("Time Value=\"");
+  ASSERT_NE(at, std::string::npos);
+  const double last = std::stod(text.substr(at + 12));
+  const auto t = error.find("(t = ");
+  ASSERT_NE(t, std::string::npos);
+  EXPECT_LT(last, std::stod(error.substr(t + 5)));
 }
 
 }  // namespace
