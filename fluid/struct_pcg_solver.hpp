@@ -35,8 +35,8 @@ class StructPcgSolver final : public LinearSolver {
   // non-copyable, so the pointer stays valid.
   static HYPRE_Int mean_free_vcycle(HYPRE_StructSolver self, HYPRE_StructMatrix a,
                                     HYPRE_StructVector r, HYPRE_StructVector z);
-  static HYPRE_Int vcycle_setup(HYPRE_StructSolver self, HYPRE_StructMatrix a,
-                                HYPRE_StructVector r, HYPRE_StructVector z);
+  static HYPRE_Int vcycle_setup(HYPRE_StructSolver self, HYPRE_StructMatrix a, HYPRE_StructVector r,
+                                HYPRE_StructVector z);
 };
 
 }  // namespace urosim::fluid

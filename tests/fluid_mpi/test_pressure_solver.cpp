@@ -10,8 +10,8 @@
 #include <cmath>
 #include <functional>
 
-#include "fluid/grid.hpp"
 #include "common/error.hpp"
+#include "fluid/grid.hpp"
 #include "fluid/linear_solver.hpp"
 
 namespace urosim::fluid {
