@@ -3,6 +3,7 @@
 #include <hdf5.h>
 #include <mpi.h>
 
+#include <algorithm>
 #include <limits>
 
 #include <charconv>
@@ -167,36 +168,49 @@ void GridWriter::Impl::write_field(hid_t group, const GridField& f) const {
                           create.get(), H5P_DEFAULT),
                H5Dclose, cat("creating dataset ", f.name));
 
-  // One collective write per patch; a rank with fewer patches joins the others' writes with an
-  // empty selection.
+  // One collective write per patch and component, straight from the field's storage (the
+  // memory space is the patch with its ghosts, the interior selected; a vector's component is
+  // a strided slice of the file's last dimension), so no copy of a field is ever made. A rank
+  // with fewer patches joins the others' writes with empty selections.
+  if (f.produce) f.produce();
   for (int call = 0; call < calls; ++call) {
     const bool mine = call < static_cast<int>(local.size());
     const Box box = mine ? local[call] : Box{};
-    std::vector<hsize_t> start{static_cast<hsize_t>(box.lo[2]), static_cast<hsize_t>(box.lo[1]),
-                               static_cast<hsize_t>(box.lo[0])};
-    std::vector<hsize_t> count = dataset_dims({box.size(0), box.size(1), box.size(2)}, nc);
-    if (nc > 1) start.push_back(0);
-    std::vector<double> buf;
-    if (mine) {
-      buf.reserve(static_cast<std::size_t>(box.num_cells()) * nc);
-      for_each_cell(box, [&](int i, int j, int k) {
-        for (const PatchField* c : f.components)
-          buf.push_back((*c)[call](i, j, k));
-      });
+    for (std::size_t c = 0; c < nc; ++c) {
+      std::vector<hsize_t> start{static_cast<hsize_t>(box.lo[2]), static_cast<hsize_t>(box.lo[1]),
+                                 static_cast<hsize_t>(box.lo[0])};
+      std::vector<hsize_t> count{static_cast<hsize_t>(box.size(2)),
+                                 static_cast<hsize_t>(box.size(1)),
+                                 static_cast<hsize_t>(box.size(0))};
+      if (nc > 1) {
+        start.push_back(c);
+        count.push_back(1);
+      }
+      const CellField* field = mine ? &(*f.components[c])[call] : nullptr;
+      const Box grown = mine ? field->grown() : Box{};
+      std::vector<hsize_t> mem_dims{static_cast<hsize_t>(std::max(grown.size(2), 1)),
+                                    static_cast<hsize_t>(std::max(grown.size(1), 1)),
+                                    static_cast<hsize_t>(std::max(grown.size(0), 1))};
+      std::vector<hsize_t> mem_start{static_cast<hsize_t>(box.lo[2] - grown.lo[2]),
+                                     static_cast<hsize_t>(box.lo[1] - grown.lo[1]),
+                                     static_cast<hsize_t>(box.lo[0] - grown.lo[0])};
+      H5Handle memory(H5Screate_simple(3, mem_dims.data(), nullptr), H5Sclose,
+                      "creating a memory space");
+      H5Handle file_space(H5Scopy(space.get()), H5Sclose, "copying a dataspace");
+      if (box.empty()) {
+        H5Sselect_none(file_space.get());
+        H5Sselect_none(memory.get());
+      } else if (H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(), nullptr,
+                                     count.data(), nullptr) < 0 ||
+                 H5Sselect_hyperslab(memory.get(), H5S_SELECT_SET, mem_start.data(), nullptr,
+                                     count.data(), nullptr) < 0) {
+        throw RunError(cat("HDF5: selecting this rank's cells of ", f.name, " failed"));
+      }
+      static const double none = 0.0;
+      if (H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, memory.get(), file_space.get(), transfer.get(),
+                   mine ? field->data().data() : &none) < 0)
+        throw RunError(cat("HDF5: writing field ", f.name, " failed (disk full?)"));
     }
-    H5Handle memory(H5Screate_simple(rank_n, count.data(), nullptr), H5Sclose,
-                    "creating a memory space");
-    if (box.empty()) {
-      H5Sselect_none(space.get());
-      H5Sselect_none(memory.get());
-    } else if (H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(),
-                                   nullptr) < 0) {
-      throw RunError(cat("HDF5: selecting this rank's cells of ", f.name, " failed"));
-    }
-    static const double none = 0.0;
-    if (H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, memory.get(), space.get(), transfer.get(),
-                 buf.empty() ? &none : buf.data()) < 0)
-      throw RunError(cat("HDF5: writing field ", f.name, " failed (disk full?)"));
   }
 }
 

@@ -4,6 +4,7 @@
 /// box into the global datasets with collective MPI-IO, so there is one file however many ranks.
 #include <array>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -19,6 +20,9 @@ class Decomposition;
 struct GridField {
   std::string name;  ///< the dataset and ParaView array name; non-empty, no '/'
   std::vector<const PatchField*> components;
+  /// Called (collectively) just before the field is written: it may fill the components, so
+  /// that derived fields can share one scratch in turn. Empty: the components are ready.
+  std::function<void()> produce = {};
 };
 
 /// Writes `<dir>/<stem>.h5` (one group /step_000000, /step_000001, ... per step, each with a

@@ -152,26 +152,28 @@ std::array<double, 4> probe(const NavierStokes& ns, const DerivedFields& f, cons
   for (std::size_t q = 0; q < patches.size(); ++q)
     if (patches[q].contains(c[0], c[1], c[2])) {
       for (int d = 0; d < 3; ++d)
-        v[d] = f.velocity[d][q](c[0], c[1], c[2]);
+        v[d] = f.scratch()[d][q](c[0], c[1], c[2]);
       v[3] = ns.state().p[q](c[0], c[1], c[2]);
     }
   MPI_Allreduce(v.data(), all.data(), 4, MPI_DOUBLE, MPI_SUM, ns.decomposition().comm());
   return all;
 }
 
-/// A copy of u and p (the last good step, written if the next one blows up).
+/// A copy of u and p: the last good step, written if the next one blows up. In single precision
+/// (16 bytes a cell, not 32) unless a steady-state test needs the exact change per step.
+template <typename Real>
 struct SavedState {
-  std::array<std::vector<std::vector<double>>, 3> u;
-  std::vector<std::vector<double>> p;
+  std::array<std::vector<std::vector<Real>>, 3> u;
+  std::vector<std::vector<Real>> p;
   double time = 0;
-  static void save(const PatchField& f, std::vector<std::vector<double>>& to) {
+  static void save(const PatchField& f, std::vector<std::vector<Real>>& to) {
     to.resize(f.size());
     for (std::size_t q = 0; q < f.size(); ++q)
-      to[q] = f[q].data();
+      to[q].assign(f[q].data().begin(), f[q].data().end());
   }
-  static void restore(const std::vector<std::vector<double>>& from, PatchField& f) {
+  static void restore(const std::vector<std::vector<Real>>& from, PatchField& f) {
     for (std::size_t q = 0; q < f.size(); ++q)
-      f[q].data() = from[q];
+      f[q].data().assign(from[q].begin(), from[q].end());
   }
   void save(const FlowState& s) {
     for (int c = 0; c < 3; ++c)
@@ -192,7 +194,7 @@ struct SavedState {
       for (std::size_t q = 0; q < s.u[c].size(); ++q) {
         const auto& now = s.u[c][q].data();
         for (std::size_t n = 0; n < now.size(); ++n)
-          m = std::max(m, std::abs(now[n] - u[c][q][n]));
+          m = std::max(m, std::abs(now[n] - static_cast<double>(u[c][q][n])));
       }
     return m;
   }
@@ -268,15 +270,7 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
   // 3. Outputs: fields (HDF5 + XDMF), the series and the probes (CSV, the leader).
   GridWriter fields(dec, s.grid.lower, s.grid.spacing(), out, "fields");
   DerivedFields derived(dec);
-  const auto write_fields = [&] {
-    derived.compute(ns);
-    fields.write(
-        ns.state().time,
-        {{"velocity", {&derived.velocity[0], &derived.velocity[1], &derived.velocity[2]}},
-         {"pressure", {&ns.state().p}},
-         {"divergence", {&derived.divergence}},
-         {"vorticity", {&derived.vorticity[0], &derived.vorticity[1], &derived.vorticity[2]}}});
-  };
+  const auto write_fields = [&] { fields.write(ns.state().time, derived.fields(ns)); };
   std::vector<std::string> columns{"time_s",
                                    "dt_s",
                                    "max_velocity",
@@ -309,7 +303,7 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
       row.push_back(flow_rate(ns, p.normal, p.at));
     if (series) series->row(row);
     if (!s.probes.empty()) {
-      derived.compute(ns);
+      derived.velocity(ns);
       std::vector<double> prow{ns.state().time};
       for (const auto& p : s.probes) {
         const auto v = probe(ns, derived, p);
@@ -331,7 +325,21 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
   bool steady = false;
   long viscous_iterations = 0;
   double viscous_residual_max = 0;
-  SavedState good;
+  SavedState<double> exact;
+  SavedState<float> rough;
+  const auto save = [&] {
+    if (s.steady)
+      exact.save(ns.state());
+    else
+      rough.save(ns.state());
+  };
+  const auto restore = [&] {
+    if (s.steady)
+      exact.restore(ns.state());
+    else
+      rough.restore(ns.state());
+    return s.steady ? exact.time : rough.time;
+  };
   const double drive_speed = [&] {
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (int f = 0; f < 6; ++f)
@@ -381,7 +389,7 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
       if (prev > 0 && ns.crank_nicolson() && dt >= prev && dt < 1.2 * prev) dt = prev;
     }
     dt = std::min(dt, s.end_time - ns.state().time);
-    good.save(ns.state());
+    save();
     const double t0 = wall_now();
     ns.predict(dt);
     last = ns.project();
@@ -404,19 +412,19 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
     if (!bad.empty()) {
       const long step = ns.state().step;
       const double t = ns.state().time;
-      good.restore(ns.state());
+      const double good_time = restore();
       ns.apply_boundaries();
       write_fields();
       throw RunError(cat("fluid: the solution blew up at step ", step, " (t = ", t, " s): ", bad,
                          " (bound fluid.velocity_bound = ", s.velocity_bound,
-                         " cm/s); fields.xdmf holds the last good step, t = ", good.time,
+                         " cm/s); fields.xdmf holds the last good step, t = ", good_time,
                          " s; lower time.fluid_dt or fluid_safety"));
     }
     last_div = ns.max_divergence();
     const double vmax = max_speed(ns);
     if (vmax > 0) div_scaled_max = std::max(div_scaled_max, last_div * h_min / vmax);
     if (s.steady) {
-      const double change = max_all(good.change(ns.state()), comm);
+      const double change = max_all(exact.change(ns.state()), comm);
       if (vmax > 0 && change / vmax < *s.steady) steady = true;
     }
     const double t = ns.state().time;
