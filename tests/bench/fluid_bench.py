@@ -82,7 +82,7 @@ RATIO_TARGET = 0.25             # ours / icoFoam seconds per step
 THESIS_D4 = {'apocrita': (150.0, 24), 'archer': (6.0, 32)}
 D4_TARGET_S, D4_TARGET_BYTES = 3.0, 250.0
 D4_DT = 1e-4  # s, the scenes' fluid_dt
-D4_CELLS, D4_BLOCK = (64, 448, 680), (16, 16, 17)  # domain4.yaml, domain4_reduced.yaml
+D4_CELLS, D4_BLOCK = (64, 448, 680), (64, 64, 34)  # domain4.yaml, domain4_reduced.yaml
 
 
 def log(msg):
