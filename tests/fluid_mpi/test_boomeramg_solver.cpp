@@ -9,41 +9,14 @@
 #include <cmath>
 
 #include "common/error.hpp"
+#include "discrete_modes.hpp"
 #include "fluid/linear_solver.hpp"
 
 namespace urosim::fluid {
 namespace {
 
-enum class Mode { kPeriodic, kNeumann, kDirichlet };
-
-// One direction of a separable exact solution.
-struct Axis {
-  int cells;
-  double length;
-  Mode mode;
-  int m;  // wave number
-  double h() const { return length / cells; }
-  double value(int i) const {
-    const double x = (i + 0.5) * h();
-    switch (mode) {
-      case Mode::kPeriodic:
-        return std::sin(2 * M_PI * m * x / length);
-      case Mode::kNeumann:
-        return std::cos(M_PI * m * x / length);
-      case Mode::kDirichlet:
-        return std::sin(M_PI * m * x / length);
-    }
-    return 0;
-  }
-  double lambda() const {
-    const double s = mode == Mode::kPeriodic ? std::sin(M_PI * m * h() / length)
-                                             : std::sin(M_PI * m * h() / (2 * length));
-    return -4.0 / (h() * h()) * s * s;
-  }
-  GhostRule rule() const {
-    return mode == Mode::kDirichlet ? GhostRule::kDirichlet : GhostRule::kNeumann;
-  }
-};
+using modes::Axis;
+using modes::Mode;
 
 struct Outcome {
   double max_error = 0;

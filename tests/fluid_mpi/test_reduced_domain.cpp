@@ -11,6 +11,7 @@
 #include <string>
 
 #include "common/error.hpp"
+#include "discrete_modes.hpp"
 #include "fluid/cell_field.hpp"
 #include "fluid/decomposition.hpp"
 #include "fluid/ghost_exchange.hpp"
@@ -318,38 +319,8 @@ TEST(ReducedDomain, GhostExchangeFillsExactlyTheDomainsGhosts) {
 
 // ---- the solvers ------------------------------------------------------------------------------
 
-enum class Mode { kPeriodic, kNeumann, kDirichlet };
-
-// One direction of a separable exact solution (as in test_pressure_solver.cpp): on cell centres
-// sin(2 pi m x / L) (periodic), cos(pi m x / L) (Neumann: ghost = inside) and sin(pi m x / L)
-// (Dirichlet: ghost = -inside) are eigenfunctions of the 3-point Laplacian.
-struct Axis {
-  int cells;
-  double length;
-  Mode mode;
-  int m;  // wave number
-  double h() const { return length / cells; }
-  double value(int i) const {
-    const double x = (i + 0.5) * h();
-    switch (mode) {
-      case Mode::kPeriodic:
-        return std::sin(2 * M_PI * m * x / length);
-      case Mode::kNeumann:
-        return std::cos(M_PI * m * x / length);
-      case Mode::kDirichlet:
-        return std::sin(M_PI * m * x / length);
-    }
-    return 0;
-  }
-  double lambda() const {
-    const double s = mode == Mode::kPeriodic ? std::sin(M_PI * m * h() / length)
-                                             : std::sin(M_PI * m * h() / (2 * length));
-    return -4.0 / (h() * h()) * s * s;
-  }
-  GhostRule rule() const {
-    return mode == Mode::kDirichlet ? GhostRule::kDirichlet : GhostRule::kNeumann;
-  }
-};
+using modes::Axis;
+using modes::Mode;
 
 // Whether the IJ back end answers (it is built alongside the Struct one).
 bool boomeramg_built() {
