@@ -145,6 +145,7 @@ struct GridWriter::Impl {
   std::string h5_name() const { return stem + ".h5"; }
   std::filesystem::path xdmf() const { return dir / (stem + ".xdmf"); }
   void write_field(hid_t group, const GridField& f) const;
+  void write_interleaved(hid_t set, hid_t space, const GridField& f) const;
   std::string grid(int k, double time, const std::vector<GridField>& fields) const;
   void write_xdmf() const;
 };
@@ -173,6 +174,10 @@ void GridWriter::Impl::write_field(hid_t group, const GridField& f) const {
   // a strided slice of the file's last dimension), so no copy of a field is ever made. A rank
   // with fewer patches joins the others' writes with empty selections.
   if (f.produce) f.produce();
+  if (nc > 1) {
+    write_interleaved(set.get(), space.get(), f);
+    return;
+  }
   for (int call = 0; call < calls; ++call) {
     const bool mine = call < static_cast<int>(local.size());
     const Box box = mine ? local[call] : Box{};
@@ -211,6 +216,43 @@ void GridWriter::Impl::write_field(hid_t group, const GridField& f) const {
                    mine ? field->data().data() : &none) < 0)
         throw RunError(cat("HDF5: writing field ", f.name, " failed (disk full?)"));
     }
+  }
+}
+
+// A vector's components interleave in the file (nz, ny, nx, 3): a strided write per component
+// is far slower than one contiguous write of a packed patch (19.5 M cells: minutes), so vectors
+// are packed, a patch at a time.
+void GridWriter::Impl::write_interleaved(hid_t set, hid_t space, const GridField& f) const {
+  const std::size_t nc = f.components.size();
+  for (int call = 0; call < calls; ++call) {
+    const bool mine = call < static_cast<int>(local.size());
+    const Box box = mine ? local[call] : Box{};
+    std::vector<hsize_t> start{static_cast<hsize_t>(box.lo[2]), static_cast<hsize_t>(box.lo[1]),
+                               static_cast<hsize_t>(box.lo[0]), 0};
+    std::vector<hsize_t> count{static_cast<hsize_t>(box.size(2)), static_cast<hsize_t>(box.size(1)),
+                               static_cast<hsize_t>(box.size(0)), nc};
+    std::vector<double> buf;
+    if (mine) {
+      buf.reserve(static_cast<std::size_t>(box.num_cells()) * nc);
+      for_each_cell(box, [&](int i, int j, int k) {
+        for (const PatchField* c : f.components)
+          buf.push_back((*c)[call](i, j, k));
+      });
+    }
+    std::vector<hsize_t> mem{std::max<hsize_t>(buf.size(), 1)};
+    H5Handle memory(H5Screate_simple(1, mem.data(), nullptr), H5Sclose, "creating a memory space");
+    H5Handle file_space(H5Scopy(space), H5Sclose, "copying a dataspace");
+    if (box.empty()) {
+      H5Sselect_none(file_space.get());
+      H5Sselect_none(memory.get());
+    } else if (H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(), nullptr,
+                                   count.data(), nullptr) < 0) {
+      throw RunError(cat("HDF5: selecting this rank's cells of ", f.name, " failed"));
+    }
+    static const double none = 0.0;
+    if (H5Dwrite(set, H5T_NATIVE_DOUBLE, memory.get(), file_space.get(), transfer.get(),
+                 buf.empty() ? &none : buf.data()) < 0)
+      throw RunError(cat("HDF5: writing field ", f.name, " failed (disk full?)"));
   }
 }
 
