@@ -15,26 +15,10 @@ using FluidRun = SolidRun;
 /// `mpirun -np ranks fluid <scene> --out <binary>/test_out/<name> --set ...`.
 inline FluidRun run_fluid(const std::string& scene, const std::vector<std::string>& sets,
                           const std::string& name, int ranks = 1) {
-  FluidRun r;
-  r.out = binary_dir() / "test_out" / name;
-  std::filesystem::remove_all(r.out);
-  std::filesystem::create_directories(r.out);
-  std::string cmd =
-      shell_quote(UROSIM_MPIEXEC) + " -q --oversubscribe --allow-run-as-root -np " +
-      std::to_string(ranks) + " " + shell_quote((binary_dir() / "fluid" / "fluid").string()) + " " +
-      shell_quote((source_dir() / scene).string()) + " --out " + shell_quote(r.out.string());
-  for (const auto& s : sets)
-    cmd += " --set " + shell_quote(s);
-  cmd += " 2> " + shell_quote((r.out / "log.txt").string());
-  const int raw = std::system(cmd.c_str());
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  std::ifstream log(r.out / "log.txt");
-  r.log.assign(std::istreambuf_iterator<char>(log), {});
-  if (std::filesystem::exists(r.out / "summary.yaml"))
-    r.summary = YAML::LoadFile((r.out / "summary.yaml").string());
-  if (std::filesystem::exists(r.out / "scene.yaml"))
-    r.scene = YAML::LoadFile((r.out / "scene.yaml").string());
-  return r;
+  return run_executable(shell_quote(UROSIM_MPIEXEC) +
+                            " -q --oversubscribe --allow-run-as-root -np " + std::to_string(ranks) +
+                            " " + shell_quote((binary_dir() / "fluid" / "fluid").string()),
+                        scene, sets, name);
 }
 
 /// A dataset of doubles (any shape, flattened) from an HDF5 file, read serially.

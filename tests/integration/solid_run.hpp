@@ -52,16 +52,15 @@ inline std::string shell_quote(const std::string& s) {
   return q + "'";
 }
 
-/// Runs `solid <scene> --out <binary>/test_out/<name> --set ...`; scene relative to the source
-/// tree.
-inline SolidRun run_solid(const std::string& scene, const std::vector<std::string>& sets,
-                          const std::string& name) {
+/// Runs `<launcher> <scene> --out <binary>/test_out/<name> --set ...` (scene relative to the
+/// source tree; the launcher already quoted) and reads what the run leaves.
+inline SolidRun run_executable(const std::string& launcher, const std::string& scene,
+                               const std::vector<std::string>& sets, const std::string& name) {
   SolidRun r;
   r.out = binary_dir() / "test_out" / name;
   std::filesystem::remove_all(r.out);
   std::filesystem::create_directories(r.out);
-  std::string cmd = shell_quote((binary_dir() / "solid" / "solid").string()) + " " +
-                    shell_quote((source_dir() / scene).string()) + " --out " +
+  std::string cmd = launcher + " " + shell_quote((source_dir() / scene).string()) + " --out " +
                     shell_quote(r.out.string());
   for (const auto& s : sets)
     cmd += " --set " + shell_quote(s);
@@ -75,6 +74,13 @@ inline SolidRun run_solid(const std::string& scene, const std::vector<std::strin
   if (std::filesystem::exists(r.out / "scene.yaml"))
     r.scene = YAML::LoadFile((r.out / "scene.yaml").string());
   return r;
+}
+
+/// Runs `solid <scene> --out <binary>/test_out/<name> --set ...`.
+inline SolidRun run_solid(const std::string& scene, const std::vector<std::string>& sets,
+                          const std::string& name) {
+  return run_executable(shell_quote((binary_dir() / "solid" / "solid").string()), scene, sets,
+                        name);
 }
 
 /// The shipped scene as written (no run): for parameters a test needs before or without a run.
