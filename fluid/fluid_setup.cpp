@@ -133,12 +133,28 @@ FluidSetup read_fluid_setup(const Node& root, int ranks) {
                  ps->path_of("tolerance"), ": ", s.step.pressure.tolerance, " must lie in (0, 1)");
     UROSIM_CHECK(s.step.pressure.max_iterations > 0, ps->path_of("max_iterations"),
                  ": must be > 0");
+    s.step.pressure.relax_sweeps = static_cast<int>(ps->integer("relax_sweeps", 1));
+    UROSIM_CHECK(s.step.pressure.relax_sweeps >= 1 && s.step.pressure.relax_sweeps <= 8,
+                 ps->path_of("relax_sweeps"), ": ", s.step.pressure.relax_sweeps,
+                 " must lie in 1..8 (PFMG's sweeps before and after each coarse correction)");
     ps->done();
   } else {
     s.step.pressure.tolerance = 1e-8;
   }
   s.step.crank_nicolson =
       fluid.choice("viscous", {"explicit", "crank_nicolson"}, "explicit") == "crank_nicolson";
+  s.step.viscous = s.step.pressure;
+  if (auto vs = fluid.optional_child("viscous_solver")) {
+    UROSIM_CHECK(s.step.crank_nicolson, vs->path(),
+                 ": only with fluid.viscous: crank_nicolson (the explicit step solves nothing)");
+    s.step.viscous.tolerance = vs->quantity("tolerance", Dim::none, s.step.pressure.tolerance);
+    s.step.viscous.max_iterations =
+        static_cast<int>(vs->integer("max_iterations", s.step.pressure.max_iterations));
+    UROSIM_CHECK(s.step.viscous.tolerance > 0 && s.step.viscous.tolerance < 1,
+                 vs->path_of("tolerance"), ": ", s.step.viscous.tolerance, " must lie in (0, 1)");
+    UROSIM_CHECK(s.step.viscous.max_iterations > 0, vs->path_of("max_iterations"), ": must be > 0");
+    vs->done();
+  }
   if (auto init = fluid.optional_child("initial")) {
     if (init->has("velocity")) {
       s.initial.kind = InitialCondition::Kind::kUniform;

@@ -18,6 +18,9 @@ namespace urosim::fluid {
 struct SolverOptions {
   double tolerance = 1e-10;  ///< relative residual (2-norm) at which CG stops
   int max_iterations = 200;
+  /// PFMG's smoothing sweeps before and after each coarse correction: more sweeps, fewer
+  /// iterations; 2 pays on a developing flow from rest, 1 on a smooth, nearly steady one.
+  int relax_sweeps = 1;
 };
 
 struct SolveResult {

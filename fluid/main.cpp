@@ -472,6 +472,7 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
   summary.set("steps", "fluid", ns.state().step);
   summary.set("pressure_solver", "method", solver_method_names()[static_cast<int>(s.step.method)]);
   summary.set("pressure_solver", "tolerance", s.step.pressure.tolerance);
+  summary.set("pressure_solver", "relax_sweeps", static_cast<long>(s.step.pressure.relax_sweeps));
   summary.set("pressure_solver", "iterations_mean",
               steps > 0 ? static_cast<double>(iterations_total) / steps : 0.0);
   summary.set("pressure_solver", "iterations_max", static_cast<long>(iterations_max));
@@ -480,6 +481,7 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
   summary.set("viscous", "scheme",
               std::string(s.step.crank_nicolson ? "crank_nicolson" : "explicit"));
   if (s.step.crank_nicolson) {
+    summary.set("viscous", "tolerance", s.step.viscous.tolerance);
     // Per step, over the three components' Helmholtz solves.
     summary.set("viscous", "iterations_mean",
                 steps > 0 ? static_cast<double>(viscous_iterations) / steps : 0.0);

@@ -227,7 +227,7 @@ void NavierStokes::viscous_solve(int c, double dt) {
         prob.exists = [this, e](int i, int j, int k) { return dec_.face_exists(e, i, j, k); };
       helmholtz_[e] =
           make_linear_solver(options_.method, dec_, centred_boxes(dec_, face_centring(e)),
-                             std::move(prob), options_.pressure);
+                             std::move(prob), options_.viscous);
     }
     helmholtz_dt_ = dt;
   }

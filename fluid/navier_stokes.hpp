@@ -42,6 +42,7 @@ struct StepOptions {
   SolverMethod method = SolverMethod::kPfmgPcg;
   SolverOptions pressure;
   bool crank_nicolson = false;  ///< the viscous term semi-implicit
+  SolverOptions viscous;        ///< its Helmholtz solves (the pressure's settings by default)
 };
 
 /// Everything a restart needs: u^n, the last pressure, H^(n-1) and the last step.

@@ -1,6 +1,8 @@
 #include "fluid/struct_pcg_solver.hpp"
 
+#include <algorithm>
 #include <array>
+#include <stdexcept>
 
 // hypre 2.26 has no public inner product or axpy on a StructVector; its own solvers use these.
 #include <_hypre_struct_mv.h>
@@ -70,11 +72,6 @@ StructPcgSolver::StructPcgSolver(const Decomposition& dec, const std::vector<Box
   }
   HYPRE_StructMatrixAssemble(a_);
 
-  HYPRE_StructVectorCreate(comm_, grid_, &b_);
-  HYPRE_StructVectorInitialize(b_);
-  HYPRE_StructVectorCreate(comm_, grid_, &x_);
-  HYPRE_StructVectorInitialize(x_);
-
   HYPRE_StructPCGCreate(comm_, &pcg_);
   HYPRE_StructPCGSetTol(pcg_, options.tolerance);
   HYPRE_StructPCGSetMaxIter(pcg_, options.max_iterations);
@@ -93,8 +90,8 @@ StructPcgSolver::StructPcgSolver(const Decomposition& dec, const std::vector<Box
     // Jacobi is symmetric on any grid.
     const bool any_periodic = dec.periodic()[0] || dec.periodic()[1] || dec.periodic()[2];
     HYPRE_StructPFMGSetRelaxType(pfmg_, any_periodic ? 1 : 2);
-    HYPRE_StructPFMGSetNumPreRelax(pfmg_, 1);
-    HYPRE_StructPFMGSetNumPostRelax(pfmg_, 1);
+    HYPRE_StructPFMGSetNumPreRelax(pfmg_, options.relax_sweeps);
+    HYPRE_StructPFMGSetNumPostRelax(pfmg_, options.relax_sweeps);
     if (singular_) {
       // As for BoomerAMG: the V-cycle of a singular system returns some constant with its
       // correction, which CG cannot control; with unequal spacings PFMG-CG then stops early
@@ -112,10 +109,77 @@ StructPcgSolver::StructPcgSolver(const Decomposition& dec, const std::vector<Box
       HYPRE_StructPCGSetPrecond(pcg_, HYPRE_StructPFMGSolve, HYPRE_StructPFMGSetup, pfmg_);
     }
   }
-  // Setup needs the vectors assembled (their values are set per solve).
-  HYPRE_StructVectorAssemble(b_);
-  HYPRE_StructVectorAssemble(x_);
-  HYPRE_StructPCGSetup(pcg_, a_, b_, x_);
+  // b and x, and the set-up that needs them, wait for the first solve: they are made on the
+  // fields it is given.
+}
+
+namespace {
+
+// The fields' storage as hypre lays out a vector on the same one box: the box grown by the
+// ghosts, x fastest, from offset 0. Then the vector can be the field, not a copy of it.
+bool same_layout(hypre_StructVector* v, const CellField& f) {
+  hypre_BoxArray* space = hypre_StructVectorDataSpace(v);
+  if (hypre_BoxArraySize(space) != 1 || hypre_StructVectorDataIndices(v)[0] != 0 ||
+      hypre_StructVectorDataSize(v) != static_cast<HYPRE_Int>(f.data().size()))
+    return false;
+  hypre_Box* box = hypre_BoxArrayBox(space, 0);
+  for (int d = 0; d < 3; ++d)
+    if (hypre_BoxIMin(box)[d] != f.grown().lo[d] || hypre_BoxIMax(box)[d] != f.grown().hi[d] - 1)
+      return false;
+  return true;
+}
+
+}  // namespace
+
+// A rank with one patch lends its storage to hypre (16 bytes a cell saved per solver, and the
+// copies in and out of every solve); one with several patches, whose storage is not one array,
+// copies. Layouts do not change during a run, so the first solve decides for all.
+StructPcgSolver::Vector StructPcgSolver::make_vector(PatchField& f) const {
+  Vector out;
+  HYPRE_StructVectorCreate(comm_, grid_, &out.handle);
+  auto* v = reinterpret_cast<hypre_StructVector*>(out.handle);
+  HYPRE_Int ghosts[6];
+  for (HYPRE_Int& g : ghosts)
+    g = std::max(f.ghosts(), 1);
+  hypre_StructVectorSetNumGhost(v, ghosts);
+  int mine = local_.size() == 1 && f.size() == 1 && f.ghosts() >= 1, all = 0;
+  if (mine) {
+    hypre_StructVectorInitializeShell(v);
+    mine = same_layout(v, f[0]);
+  }
+  // Every rank's hypre vector has to be made alike: shell and borrowed data, or owned.
+  MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MIN, comm_);
+  if (all) {
+    hypre_StructVectorInitializeData(v, f[0].data().data());
+    out.borrowed = f[0].data().data();
+  } else {
+    if (mine) {
+      HYPRE_StructVectorDestroy(out.handle);
+      HYPRE_StructVectorCreate(comm_, grid_, &out.handle);
+    }
+    HYPRE_StructVectorInitialize(out.handle);
+  }
+  HYPRE_StructVectorAssemble(out.handle);
+  return out;
+}
+
+void StructPcgSolver::load(Vector& v, PatchField& f) const {
+  if (v.borrowed) {
+    if (f.size() != 1 || !same_layout(reinterpret_cast<hypre_StructVector*>(v.handle), f[0]))
+      throw std::logic_error("StructPcgSolver: a field of another layout than the first solve's");
+    // Another field of the same layout (a restored state): hypre reads it where it lies.
+    v.borrowed = f[0].data().data();
+    hypre_StructVectorData(reinterpret_cast<hypre_StructVector*>(v.handle)) = v.borrowed;
+    return;
+  }
+  std::array<HYPRE_Int, 3> lo{}, hi{}, glo{}, ghi{};
+  for (std::size_t p = 0; p < local_.size(); ++p) {
+    extents(local_[p], lo, hi);
+    extents(f[p].grown(), glo, ghi);
+    HYPRE_StructVectorSetBoxValues2(v.handle, lo.data(), hi.data(), glo.data(), ghi.data(),
+                                    f[p].data().data());
+  }
+  HYPRE_StructVectorAssemble(v.handle);
 }
 
 HYPRE_Int StructPcgSolver::mean_free_vcycle(HYPRE_StructSolver self, HYPRE_StructMatrix a,
@@ -137,8 +201,8 @@ StructPcgSolver::~StructPcgSolver() {
   if (ones_) HYPRE_StructVectorDestroy(ones_);
   if (pcg_) HYPRE_StructPCGDestroy(pcg_);
   if (pfmg_) HYPRE_StructPFMGDestroy(pfmg_);
-  if (x_) HYPRE_StructVectorDestroy(x_);
-  if (b_) HYPRE_StructVectorDestroy(b_);
+  if (x_.handle) HYPRE_StructVectorDestroy(x_.handle);
+  if (b_.handle) HYPRE_StructVectorDestroy(b_.handle);
   if (a_) HYPRE_StructMatrixDestroy(a_);
   if (stencil_) HYPRE_StructStencilDestroy(stencil_);
   if (grid_) HYPRE_StructGridDestroy(grid_);
@@ -164,35 +228,33 @@ void subtract(PatchField& f, const std::vector<Box>& boxes, double value) {
 
 }  // namespace
 
-// The values go to and from hypre straight from the fields' storage (SetBoxValues2 reads a box
-// out of a larger array: the patch with its ghosts), so no copy of the unknowns is kept.
 SolveResult StructPcgSolver::solve(PatchField& b, PatchField& x) {
-  std::array<HYPRE_Int, 3> lo{}, hi{}, glo{}, ghi{};
   if (singular_) subtract(b, local_, mean(b, local_, comm_));
-  for (std::size_t p = 0; p < local_.size(); ++p) {
-    extents(local_[p], lo, hi);
-    extents(b[p].grown(), glo, ghi);
-    HYPRE_StructVectorSetBoxValues2(b_, lo.data(), hi.data(), glo.data(), ghi.data(),
-                                    b[p].data().data());
-    extents(x[p].grown(), glo, ghi);
-    HYPRE_StructVectorSetBoxValues2(x_, lo.data(), hi.data(), glo.data(), ghi.data(),
-                                    x[p].data().data());
+  if (!b_.handle) {
+    b_ = make_vector(b);
+    x_ = make_vector(x);
   }
-  HYPRE_StructVectorAssemble(b_);
-  HYPRE_StructVectorAssemble(x_);
-
-  HYPRE_StructPCGSolve(pcg_, a_, b_, x_);
+  load(b_, b);
+  load(x_, x);
+  if (!set_up_) {
+    HYPRE_StructPCGSetup(pcg_, a_, b_.handle, x_.handle);
+    set_up_ = true;
+  }
+  HYPRE_StructPCGSolve(pcg_, a_, b_.handle, x_.handle);
   SolveResult r;
   HYPRE_Int it = 0;
   HYPRE_StructPCGGetNumIterations(pcg_, &it);
   r.iterations = it;
   HYPRE_StructPCGGetFinalRelativeResidualNorm(pcg_, &r.relative_residual);
 
-  for (std::size_t p = 0; p < local_.size(); ++p) {
-    extents(local_[p], lo, hi);
-    extents(x[p].grown(), glo, ghi);
-    HYPRE_StructVectorGetBoxValues2(x_, lo.data(), hi.data(), glo.data(), ghi.data(),
-                                    x[p].data().data());
+  if (!x_.borrowed) {
+    std::array<HYPRE_Int, 3> lo{}, hi{}, glo{}, ghi{};
+    for (std::size_t p = 0; p < local_.size(); ++p) {
+      extents(local_[p], lo, hi);
+      extents(x[p].grown(), glo, ghi);
+      HYPRE_StructVectorGetBoxValues2(x_.handle, lo.data(), hi.data(), glo.data(), ghi.data(),
+                                      x[p].data().data());
+    }
   }
   if (singular_) subtract(x, local_, mean(x, local_, comm_));
   return r;

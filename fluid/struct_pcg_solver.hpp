@@ -25,7 +25,16 @@ class StructPcgSolver final : public LinearSolver {
   HYPRE_StructGrid grid_ = nullptr;
   HYPRE_StructStencil stencil_ = nullptr;
   HYPRE_StructMatrix a_ = nullptr;
-  HYPRE_StructVector b_ = nullptr, x_ = nullptr;
+  // A hypre vector, on a field's storage when `borrowed` is (the field's data) or on its own.
+  struct Vector {
+    HYPRE_StructVector handle = nullptr;
+    double* borrowed = nullptr;
+  };
+  Vector make_vector(PatchField& f) const;
+  // Points v at f (borrowed) or copies f's values in.
+  void load(Vector& v, PatchField& f) const;
+  Vector b_, x_;
+  bool set_up_ = false;
   HYPRE_StructSolver pcg_ = nullptr, pfmg_ = nullptr;
   HYPRE_StructVector ones_ = nullptr;  // the null space of a singular system
   double rows_ = 0;
