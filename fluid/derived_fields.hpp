@@ -1,8 +1,8 @@
 #pragma once
-/// The cell-centred fields written for ParaView, made one at a time into one scratch of three
-/// cell fields (24 bytes a cell, whatever is written): velocity (each component the mean of
-/// its two faces), divergence, vorticity (central differences of the face velocities brought to
-/// the cell centres; one-sided at the edges of the domain).
+/// The cell-centred fields written for ParaView, computed a row at a time as the writer packs
+/// them (nothing stored): velocity (each component the mean of its two faces), divergence,
+/// vorticity (central differences of the face velocities brought to the cell centres;
+/// one-sided at the edges of the domain).
 #include <array>
 #include <vector>
 
@@ -11,19 +11,10 @@
 
 namespace urosim::fluid {
 
-class DerivedFields {
- public:
-  explicit DerivedFields(const Decomposition& dec);
-  /// velocity, pressure, divergence, vorticity; each derived one filled as the writer reaches it.
-  std::vector<GridField> fields(const NavierStokes& ns);
-  /// The cell-centred velocity (into the scratch).
-  void velocity(const NavierStokes& ns);
-  const std::array<PatchField, 3>& scratch() const { return scratch_; }
+/// velocity, pressure, divergence, vorticity of ns's current state.
+std::vector<GridField> derived_fields(const NavierStokes& ns);
 
- private:
-  void divergence(const NavierStokes& ns);
-  void vorticity(const NavierStokes& ns);
-  std::array<PatchField, 3> scratch_;
-};
+/// The velocity at the centre of cell (i, j, k) of local patch q (cm/s).
+std::array<double, 3> cell_velocity(const NavierStokes& ns, std::size_t q, int i, int j, int k);
 
 }  // namespace urosim::fluid

@@ -95,15 +95,18 @@ std::string check_fields(const std::vector<GridField>& fields, const std::vector
       return cat("GridWriter::write: field name '", f.name, "' must be non-empty, without '/'");
     if (!seen.insert(f.name).second)
       return cat("GridWriter::write: field '", f.name, "' given twice");
-    if (f.components.size() != 1 && f.components.size() != 3)
-      return cat("GridWriter::write: field '", f.name, "' has ", f.components.size(),
+    if (f.components != 1 && f.components != 3)
+      return cat("GridWriter::write: field '", f.name, "' has ", f.components,
                  " components, expected 1 or 3");
-    for (const PatchField* c : f.components) {
-      bool over = c != nullptr && c->size() == local.size();
+    if ((f.storage != nullptr) == static_cast<bool>(f.row) || (f.storage && f.components != 1))
+      return cat("GridWriter::write: field '", f.name,
+                 "' needs either a scalar's storage or a row function");
+    if (const PatchField* c = f.storage) {
+      bool over = c->size() == local.size();
       for (std::size_t p = 0; over && p < local.size(); ++p)
         over = (*c)[p].box().lo == local[p].lo && (*c)[p].box().hi == local[p].hi;
       if (!over)
-        return cat("GridWriter::write: a component of field '", f.name,
+        return cat("GridWriter::write: field '", f.name,
                    "' is not over the rank's cells (cell-centred values expected)");
     }
   }
@@ -115,7 +118,7 @@ std::string check_fields(const std::vector<GridField>& fields, const std::vector
 std::uint64_t fields_signature(const std::vector<GridField>& fields) {
   std::string s;
   for (const auto& f : fields)
-    s += f.name + '/' + std::to_string(f.components.size()) + '\n';
+    s += f.name + '/' + std::to_string(f.components) + '\n';
   return std::hash<std::string>{}(s);
 }
 
@@ -127,7 +130,15 @@ struct GridWriter::Impl {
   std::array<int, 3> cells{};
   std::vector<Box> local;  // the patches
   int calls = 0;           // the most patches a rank has: each rank writes that many times
-  bool holes = false;      // a reduced domain: removed blocks read as NaN
+  // A packed field's pieces, a few planes of a patch each (a whole patch at once would be a
+  // copy of the field), and the most any rank has: the number of collective writes.
+  struct Slab {
+    std::size_t patch;
+    int k0, k1;
+  };
+  std::vector<Slab> slabs;
+  int slab_calls = 0;
+  bool holes = false;  // a reduced domain: removed blocks read as NaN
   std::array<double, 3> lower{}, spacing{};
   std::filesystem::path dir;
   std::string stem;
@@ -145,14 +156,13 @@ struct GridWriter::Impl {
   std::string h5_name() const { return stem + ".h5"; }
   std::filesystem::path xdmf() const { return dir / (stem + ".xdmf"); }
   void write_field(hid_t group, const GridField& f) const;
-  void write_interleaved(hid_t set, hid_t space, const GridField& f) const;
+  void write_rows(hid_t set, hid_t space, const GridField& f) const;
   std::string grid(int k, double time, const std::vector<GridField>& fields) const;
   void write_xdmf() const;
 };
 
 void GridWriter::Impl::write_field(hid_t group, const GridField& f) const {
-  const std::size_t nc = f.components.size();
-  const auto dims = dataset_dims(cells, nc);
+  const auto dims = dataset_dims(cells, f.components);
   const int rank_n = static_cast<int>(dims.size());
   H5Handle space(H5Screate_simple(rank_n, dims.data(), nullptr), H5Sclose, "creating a dataspace");
   H5Handle create(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "creating a dataset property list");
@@ -168,76 +178,74 @@ void GridWriter::Impl::write_field(hid_t group, const GridField& f) const {
   H5Handle set(H5Dcreate2(group, f.name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT,
                           create.get(), H5P_DEFAULT),
                H5Dclose, cat("creating dataset ", f.name));
-
-  // One collective write per patch and component, straight from the field's storage (the
-  // memory space is the patch with its ghosts, the interior selected; a vector's component is
-  // a strided slice of the file's last dimension), so no copy of a field is ever made. A rank
-  // with fewer patches joins the others' writes with empty selections.
-  if (f.produce) f.produce();
-  if (nc > 1) {
-    write_interleaved(set.get(), space.get(), f);
+  if (!f.storage) {
+    write_rows(set.get(), space.get(), f);
     return;
   }
-  for (int call = 0; call < calls; ++call) {
-    const bool mine = call < static_cast<int>(local.size());
-    const Box box = mine ? local[call] : Box{};
-    for (std::size_t c = 0; c < nc; ++c) {
-      std::vector<hsize_t> start{static_cast<hsize_t>(box.lo[2]), static_cast<hsize_t>(box.lo[1]),
-                                 static_cast<hsize_t>(box.lo[0])};
-      std::vector<hsize_t> count{static_cast<hsize_t>(box.size(2)),
-                                 static_cast<hsize_t>(box.size(1)),
-                                 static_cast<hsize_t>(box.size(0))};
-      if (nc > 1) {
-        start.push_back(c);
-        count.push_back(1);
-      }
-      const CellField* field = mine ? &(*f.components[c])[call] : nullptr;
-      const Box grown = mine ? field->grown() : Box{};
-      std::vector<hsize_t> mem_dims{static_cast<hsize_t>(std::max(grown.size(2), 1)),
-                                    static_cast<hsize_t>(std::max(grown.size(1), 1)),
-                                    static_cast<hsize_t>(std::max(grown.size(0), 1))};
-      std::vector<hsize_t> mem_start{static_cast<hsize_t>(box.lo[2] - grown.lo[2]),
-                                     static_cast<hsize_t>(box.lo[1] - grown.lo[1]),
-                                     static_cast<hsize_t>(box.lo[0] - grown.lo[0])};
-      H5Handle memory(H5Screate_simple(3, mem_dims.data(), nullptr), H5Sclose,
-                      "creating a memory space");
-      H5Handle file_space(H5Scopy(space.get()), H5Sclose, "copying a dataspace");
-      if (box.empty()) {
-        H5Sselect_none(file_space.get());
-        H5Sselect_none(memory.get());
-      } else if (H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(), nullptr,
-                                     count.data(), nullptr) < 0 ||
-                 H5Sselect_hyperslab(memory.get(), H5S_SELECT_SET, mem_start.data(), nullptr,
-                                     count.data(), nullptr) < 0) {
-        throw RunError(cat("HDF5: selecting this rank's cells of ", f.name, " failed"));
-      }
-      static const double none = 0.0;
-      if (H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, memory.get(), file_space.get(), transfer.get(),
-                   mine ? field->data().data() : &none) < 0)
-        throw RunError(cat("HDF5: writing field ", f.name, " failed (disk full?)"));
-    }
-  }
-}
-
-// A vector's components interleave in the file (nz, ny, nx, 3): a strided write per component
-// is far slower than one contiguous write of a packed patch (19.5 M cells: minutes), so vectors
-// are packed, a patch at a time.
-void GridWriter::Impl::write_interleaved(hid_t set, hid_t space, const GridField& f) const {
-  const std::size_t nc = f.components.size();
+  // One collective write per patch straight from the field's storage (the memory space is the
+  // patch with its ghosts, the interior selected). A rank with fewer patches joins the others'
+  // writes with empty selections.
   for (int call = 0; call < calls; ++call) {
     const bool mine = call < static_cast<int>(local.size());
     const Box box = mine ? local[call] : Box{};
     std::vector<hsize_t> start{static_cast<hsize_t>(box.lo[2]), static_cast<hsize_t>(box.lo[1]),
+                               static_cast<hsize_t>(box.lo[0])};
+    std::vector<hsize_t> count{static_cast<hsize_t>(box.size(2)), static_cast<hsize_t>(box.size(1)),
+                               static_cast<hsize_t>(box.size(0))};
+    const CellField* field = mine ? &(*f.storage)[call] : nullptr;
+    const Box grown = mine ? field->grown() : Box{};
+    std::vector<hsize_t> mem_dims{static_cast<hsize_t>(std::max(grown.size(2), 1)),
+                                  static_cast<hsize_t>(std::max(grown.size(1), 1)),
+                                  static_cast<hsize_t>(std::max(grown.size(0), 1))};
+    std::vector<hsize_t> mem_start{static_cast<hsize_t>(box.lo[2] - grown.lo[2]),
+                                   static_cast<hsize_t>(box.lo[1] - grown.lo[1]),
+                                   static_cast<hsize_t>(box.lo[0] - grown.lo[0])};
+    H5Handle memory(H5Screate_simple(3, mem_dims.data(), nullptr), H5Sclose,
+                    "creating a memory space");
+    H5Handle file_space(H5Scopy(space.get()), H5Sclose, "copying a dataspace");
+    if (box.empty()) {
+      H5Sselect_none(file_space.get());
+      H5Sselect_none(memory.get());
+    } else if (H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(), nullptr,
+                                   count.data(), nullptr) < 0 ||
+               H5Sselect_hyperslab(memory.get(), H5S_SELECT_SET, mem_start.data(), nullptr,
+                                   count.data(), nullptr) < 0) {
+      throw RunError(cat("HDF5: selecting this rank's cells of ", f.name, " failed"));
+    }
+    static const double none = 0.0;
+    if (H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, memory.get(), file_space.get(), transfer.get(),
+                 mine ? field->data().data() : &none) < 0)
+      throw RunError(cat("HDF5: writing field ", f.name, " failed (disk full?)"));
+  }
+}
+
+// Packed fields go a slab of planes at a time: one contiguous write each (a strided write per
+// component is far slower: 19.5 M cells, minutes), with a buffer of a slab, not of the field.
+void GridWriter::Impl::write_rows(hid_t set, hid_t space, const GridField& f) const {
+  const auto nc = static_cast<hsize_t>(f.components);
+  std::vector<double> buf;
+  for (int call = 0; call < slab_calls; ++call) {
+    const bool mine = call < static_cast<int>(slabs.size());
+    Box box{};
+    if (mine) {
+      box = local[slabs[call].patch];
+      box.lo[2] = slabs[call].k0;
+      box.hi[2] = slabs[call].k1;
+    }
+    std::vector<hsize_t> start{static_cast<hsize_t>(box.lo[2]), static_cast<hsize_t>(box.lo[1]),
                                static_cast<hsize_t>(box.lo[0]), 0};
     std::vector<hsize_t> count{static_cast<hsize_t>(box.size(2)), static_cast<hsize_t>(box.size(1)),
                                static_cast<hsize_t>(box.size(0)), nc};
-    std::vector<double> buf;
+    const std::size_t rank_n = nc > 1 ? 4 : 3;
+    start.resize(rank_n);
+    count.resize(rank_n);
+    buf.resize(mine ? static_cast<std::size_t>(box.num_cells()) * nc : 0);
     if (mine) {
-      buf.reserve(static_cast<std::size_t>(box.num_cells()) * nc);
-      for_each_cell(box, [&](int i, int j, int k) {
-        for (const PatchField* c : f.components)
-          buf.push_back((*c)[call](i, j, k));
-      });
+      const std::size_t row = static_cast<std::size_t>(box.size(0)) * nc;
+      std::size_t at = 0;
+      for (int k = box.lo[2]; k < box.hi[2]; ++k)
+        for (int j = box.lo[1]; j < box.hi[1]; ++j, at += row)
+          f.row(slabs[call].patch, j, k, buf.data() + at);
     }
     std::vector<hsize_t> mem{std::max<hsize_t>(buf.size(), 1)};
     H5Handle memory(H5Screate_simple(1, mem.data(), nullptr), H5Sclose, "creating a memory space");
@@ -276,7 +284,7 @@ std::string GridWriter::Impl::grid(int k, double time, const std::vector<GridFie
     << "Format=\"XML\">" << triple(spacing) << "</DataItem>\n";
   s << in4 << "</Geometry>\n";
   for (const auto& f : fields) {
-    const bool vector = f.components.size() == 3;
+    const bool vector = f.components == 3;
     s << in4 << "<Attribute Name=\"" << xml_escape(f.name) << "\" AttributeType=\""
       << (vector ? "Vector" : "Scalar") << "\" Center=\"Cell\">\n";
     // The .h5 is named relative to the index, so that the out dir can be moved.
@@ -313,7 +321,7 @@ void GridWriter::Impl::write_xdmf() const {
 
 GridWriter::GridWriter(const Decomposition& dec, std::array<double, 3> lower,
                        std::array<double, 3> spacing, const std::filesystem::path& dir,
-                       const std::string& stem)
+                       const std::string& stem, long slab_values)
     : impl_(std::make_unique<Impl>()) {
   for (int d = 0; d < 3; ++d)
     UROSIM_CHECK(spacing[d] > 0, "GridWriter '", stem, "': cell size ", spacing[d],
@@ -328,6 +336,16 @@ GridWriter::GridWriter(const Decomposition& dec, std::array<double, 3> lower,
   m.local = dec.patches();
   int mine = static_cast<int>(m.local.size());
   MPI_Allreduce(&mine, &m.calls, 1, MPI_INT, MPI_MAX, m.comm);
+  // Slabs of a vector's slab_values (8 MB at the default 2^20), whatever the field.
+  for (std::size_t q = 0; q < m.local.size(); ++q) {
+    const Box& b = m.local[q];
+    const long plane = 3L * b.size(0) * b.size(1);
+    const int planes = static_cast<int>(std::max(1L, slab_values / std::max(plane, 1L)));
+    for (int k0 = b.lo[2]; k0 < b.hi[2]; k0 += planes)
+      m.slabs.push_back({q, k0, std::min(k0 + planes, b.hi[2])});
+  }
+  int slabs = static_cast<int>(m.slabs.size());
+  MPI_Allreduce(&slabs, &m.slab_calls, 1, MPI_INT, MPI_MAX, m.comm);
   m.holes = dec.reduced();
   m.lower = lower;
   m.spacing = spacing;
@@ -359,6 +377,19 @@ GridWriter::GridWriter(const Decomposition& dec, std::array<double, 3> lower,
 }
 
 GridWriter::~GridWriter() = default;
+
+GridField GridField::scalar(std::string name, const PatchField& values) {
+  return {std::move(name), 1, &values, {}};
+}
+
+GridField GridField::vector(std::string name, const std::array<const PatchField*, 3>& values) {
+  return {std::move(name), 3, nullptr, [values](std::size_t q, int j, int k, double* out) {
+            const Box& b = (*values[0])[q].box();
+            for (int i = b.lo[0]; i < b.hi[0]; ++i)
+              for (int c = 0; c < 3; ++c)
+                *out++ = (*values[c])[q](i, j, k);
+          }};
+}
 
 void GridWriter::write(double time, const std::vector<GridField>& fields) {
   Impl& m = *impl_;

@@ -14,15 +14,23 @@ namespace urosim::fluid {
 class PatchField;
 class Decomposition;
 
-/// One field of a step: 1 component (XDMF Scalar) or 3 (Vector, x y z), each a PatchField over
-/// the rank's patches (Decomposition::patches()) holding the cell-centred values.
-/// Face-centred velocities are averaged to the cells by the caller.
+/// One field of a step: 1 component (XDMF Scalar) or 3 (Vector, x y z), cell-centred. Either
+/// a scalar's storage (a PatchField over the rank's patches, Decomposition::patches(), written
+/// from where it lies), or a row function that the writer calls as it packs a few planes at a
+/// time: so a derived field or an interleaved vector never needs a whole-field copy.
+/// Face-centred velocities are averaged to the cells by the row function.
 struct GridField {
+  /// Fills out[0 .. nx * components) with cells (lo_x .. hi_x - 1, j, k) of local patch q,
+  /// components interleaved.
+  using Row = std::function<void(std::size_t q, int j, int k, double* out)>;
   std::string name;  ///< the dataset and ParaView array name; non-empty, no '/'
-  std::vector<const PatchField*> components;
-  /// Called (collectively) just before the field is written: it may fill the components, so
-  /// that derived fields can share one scratch in turn. Empty: the components are ready.
-  std::function<void()> produce = {};
+  int components = 1;
+  const PatchField* storage = nullptr;  ///< a scalar's values, or null (then `row`)
+  Row row = {};
+
+  static GridField scalar(std::string name, const PatchField& values);
+  /// Three stored fields as one vector.
+  static GridField vector(std::string name, const std::array<const PatchField*, 3>& values);
 };
 
 /// Writes `<dir>/<stem>.h5` (one group /step_000000, /step_000001, ... per step, each with a
@@ -34,9 +42,12 @@ class GridWriter {
  public:
   /// @param lower    the grid's lower corner (x, y, z), cm
   /// @param spacing  the cell size (dx, dy, dz), cm, each > 0
+  /// @param slab_values  about how many values a packed field's slab holds (its buffer; at
+  ///                     least one plane a slab)
   /// @throws InputError for a non-positive spacing; RunError when the file cannot be created
   GridWriter(const Decomposition& dec, std::array<double, 3> lower, std::array<double, 3> spacing,
-             const std::filesystem::path& dir, const std::string& stem);
+             const std::filesystem::path& dir, const std::string& stem,
+             long slab_values = 1L << 20);
   /// Closes the .h5 (collective).
   ~GridWriter();
   GridWriter(const GridWriter&) = delete;

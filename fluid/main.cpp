@@ -142,7 +142,7 @@ double kinetic_energy(const NavierStokes& ns) {
 
 /// The cell-centred velocity and pressure at a point (the cell that holds it; zero in a removed
 /// block). Collective.
-std::array<double, 4> probe(const NavierStokes& ns, const DerivedFields& f, const Probe& p) {
+std::array<double, 4> probe(const NavierStokes& ns, const Probe& p) {
   const Grid& g = ns.grid();
   std::array<int, 3> c{};
   for (int d = 0; d < 3; ++d)
@@ -151,8 +151,8 @@ std::array<double, 4> probe(const NavierStokes& ns, const DerivedFields& f, cons
   const auto& patches = ns.decomposition().patches();
   for (std::size_t q = 0; q < patches.size(); ++q)
     if (patches[q].contains(c[0], c[1], c[2])) {
-      for (int d = 0; d < 3; ++d)
-        v[d] = f.scratch()[d][q](c[0], c[1], c[2]);
+      const auto u = cell_velocity(ns, q, c[0], c[1], c[2]);
+      std::copy(u.begin(), u.end(), v.begin());
       v[3] = ns.state().p[q](c[0], c[1], c[2]);
     }
   MPI_Allreduce(v.data(), all.data(), 4, MPI_DOUBLE, MPI_SUM, ns.decomposition().comm());
@@ -269,8 +269,7 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
 
   // 3. Outputs: fields (HDF5 + XDMF), the series and the probes (CSV, the leader).
   GridWriter fields(dec, s.grid.lower, s.grid.spacing(), out, "fields");
-  DerivedFields derived(dec);
-  const auto write_fields = [&] { fields.write(ns.state().time, derived.fields(ns)); };
+  const auto write_fields = [&] { fields.write(ns.state().time, derived_fields(ns)); };
   std::vector<std::string> columns{"time_s",
                                    "dt_s",
                                    "max_velocity",
@@ -303,10 +302,9 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
       row.push_back(flow_rate(ns, p.normal, p.at));
     if (series) series->row(row);
     if (!s.probes.empty()) {
-      derived.velocity(ns);
       std::vector<double> prow{ns.state().time};
       for (const auto& p : s.probes) {
-        const auto v = probe(ns, derived, p);
+        const auto v = probe(ns, p);
         prow.insert(prow.end(), v.begin(), v.end());
       }
       if (probes) probes->row(prow);

@@ -365,16 +365,24 @@ void check_written_file(const fs::path& h5) {
       EXPECT_EQ(u[3 * n + c], (c + 1) * p_at(0.5, i, j, k))
           << i << " " << j << " " << k << " " << c;
   }
-  // Every cell, too: a misplaced box would show somewhere.
+  // Every cell, too: a misplaced box or slab would show somewhere.
   long wrong = 0;
   for (int k = 0; k < 5; ++k)
     for (int j = 0; j < 7; ++j)
-      for (int i = 0; i < 13; ++i)
-        wrong += p[(static_cast<std::size_t>(k) * 7 + j) * 13 + i] != p_at(0.5, i, j, k);
+      for (int i = 0; i < 13; ++i) {
+        const std::size_t n = (static_cast<std::size_t>(k) * 7 + j) * 13 + i;
+        wrong += p[n] != p_at(0.5, i, j, k);
+        for (int c = 0; c < 3; ++c)
+          wrong += u[3 * n + c] != (c + 1) * p_at(0.5, i, j, k);
+      }
   EXPECT_EQ(wrong, 0);
 }
 
-TEST_F(GridIo, GridWriterWritesStepsThatTheHdf5ApiAndTheIndexAgreeOn) {
+// Vectors go in slabs of planes: one slab a patch (the default), or one plane a slab, so that
+// ranks make different numbers of writes of their own (5 planes over up to 4 ranks).
+class GridWriterSlabs : public GridIo, public ::testing::WithParamInterface<long> {};
+
+TEST_P(GridWriterSlabs, WritesStepsThatTheHdf5ApiAndTheIndexAgreeOn) {
   const Decomposition dec(MPI_COMM_WORLD, kCells, kPeriodic);
   PatchField p(dec.patches(), 1), ux(dec.patches(), 0), uy(dec.patches(), 0), uz(dec.patches(), 0);
   auto set = [&](double t) {
@@ -385,10 +393,11 @@ TEST_F(GridIo, GridWriterWritesStepsThatTheHdf5ApiAndTheIndexAgreeOn) {
       uz[0](i, j, k) = 3 * p_at(t, i, j, k);
     });
   };
-  const std::vector<GridField> fields{{"p", {&p}}, {"u", {&ux, &uy, &uz}}};
+  const std::vector<GridField> fields{GridField::scalar("p", p),
+                                      GridField::vector("u", {&ux, &uy, &uz})};
   fs::path h5, xdmf;
   {
-    GridWriter writer(dec, {-1.5, 0.25, 2.0}, {0.1, 0.2, 0.3}, dir_ / "viz", "fluid");
+    GridWriter writer(dec, {-1.5, 0.25, 2.0}, {0.1, 0.2, 0.3}, dir_ / "viz", "fluid", GetParam());
     h5 = writer.h5_path();
     xdmf = writer.xdmf_path();
     set(0.0);
@@ -426,6 +435,8 @@ TEST_F(GridIo, GridWriterWritesStepsThatTheHdf5ApiAndTheIndexAgreeOn) {
   }
 }
 
+INSTANTIATE_TEST_SUITE_P(GridIo, GridWriterSlabs, ::testing::Values(1L << 20, 1L));
+
 // Two cells in z over 3 or 4 ranks along z: some ranks own none, and still take part in every
 // collective call with an empty selection.
 TEST_F(GridIo, RanksWithoutCellsTakePart) {
@@ -445,7 +456,7 @@ TEST_F(GridIo, RanksWithoutCellsTakePart) {
   {
     GridWriter writer(dec, {0, 0, 0}, {1, 1, 1}, dir_, "sparse");
     h5 = writer.h5_path();
-    writer.write(1.0, {{"p", {&p}}});
+    writer.write(1.0, {GridField::scalar("p", p)});
   }
   if (world_rank() == 0) {
     H5Handle file(H5Fopen(h5.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "opening sparse.h5");
@@ -468,7 +479,7 @@ TEST_F(GridIo, GridWriterRejectsAWrongBoxOnEveryRank) {
   Box b = dec.local();
   if (dec.rank() == dec.size() - 1) b.hi[0] += 1;  // a face box, not the cells
   PatchField p = over(b, 0);
-  EXPECT_THROW(writer.write(0.0, {{"p", {&p}}}), std::logic_error);
+  EXPECT_THROW(writer.write(0.0, {GridField::scalar("p", p)}), std::logic_error);
   EXPECT_EQ(writer.steps_written(), 0);
 }
 
