@@ -31,9 +31,9 @@ struct SolveResult {
 class LinearSolver {
  public:
   virtual ~LinearSolver() = default;
-  /// Solves (alpha - Lap_h) x = b on this rank's patches (interior rows; ghosts untouched),
-  /// starting from x as given (a warm start). b is scratch: a singular system's loses its mean.
-  /// Collective.
+  /// Solves (alpha - Lap_h) x = b on this rank's patches (interior rows), starting from x as
+  /// given (a warm start). x's ghosts come back undefined (hypre may work in them): refill
+  /// them. b is scratch: a singular system's loses its mean. Collective.
   virtual SolveResult solve(PatchField& b, PatchField& x) = 0;
   virtual bool singular() const = 0;
 };

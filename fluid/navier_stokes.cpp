@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "common/error.hpp"
 
@@ -43,7 +44,6 @@ NavierStokes::NavierStokes(const Grid& grid, const Decomposition& dec, const Bou
   for (int d = 0; d < 3; ++d) {
     state_.u[d] = PatchField(faces(d), ghosts);
     state_.h_prev[d] = PatchField(faces(d), 0);
-    h_now_[d] = PatchField(faces(d), 0);
     // Crank-Nicolson's Helmholtz right-hand sides; nothing (no memory) for the explicit step.
     helmholtz_rhs_[d] = PatchField(options.crank_nicolson ? faces(d) : none, 0);
   }
@@ -95,10 +95,10 @@ void NavierStokes::apply_boundaries() {
   fill_pressure(state_.p, false);
 }
 
-// H = -div(u_c u) + nu Lap u_c at the faces of component c (Eqs 2.17-2.18, 2.26-2.28). Under
-// Crank-Nicolson h gets the convection alone (only it is extrapolated) and half_viscous the
-// explicit half, nu / 2 Lap u_c.
-void NavierStokes::compute_h(int c, std::size_t patch, CellField& h,
+// H = -div(u_c u) + nu Lap u_c on plane k of the faces of component c (Eqs 2.17-2.18,
+// 2.26-2.28), into out (the plane's cells, x fastest). Under Crank-Nicolson out gets the
+// convection alone (only it is extrapolated) and half_viscous the explicit half, nu / 2 Lap u_c.
+void NavierStokes::compute_h(int c, std::size_t patch, int k, double* out,
                              CellField* half_viscous) const {
   const std::array<const CellField*, 3> u{&state_.u[0][patch], &state_.u[1][patch],
                                           &state_.u[2][patch]};
@@ -112,37 +112,72 @@ void NavierStokes::compute_h(int c, std::size_t patch, CellField& h,
     inv_h[d] = 1.0 / grid_.h(d);
     inv_h2[d] = inv_h[d] * inv_h[d];
   }
-  const Box& b = h.box();
-  const View vh(h);
-  double* out = h.data().data();
-  double* half = half_viscous ? half_viscous->data().data() : nullptr;
-  for (int k = b.lo[2]; k < b.hi[2]; ++k)
-    for (int j = b.lo[1]; j < b.hi[1]; ++j) {
-      const long oc = vc.index(b.lo[0], j, k);
-      std::array<long, 3> od{v[0].index(b.lo[0], j, k), v[1].index(b.lo[0], j, k),
-                             v[2].index(b.lo[0], j, k)};
-      const long oh = vh.index(b.lo[0], j, k);
-      for (int i = 0; i < b.size(0); ++i) {
-        const long n = oc + i;
-        double conv = 0, lap = 0;
-        for (int d = 0; d < 3; ++d) {
-          const long sc = vc.stride(d), sd = v[d].stride(d), sdc = v[d].stride(c);
-          const long m = od[d] + i;
-          // Fluxes of u_c through the faces of its control volume normal to d: u_c averaged
-          // along d, the transporting u_d averaged along c (Eq 2.18).
-          const double plus = 0.25 * (uc[n] + uc[n + sc]) * (ud[d][m + sd - sdc] + ud[d][m + sd]);
-          const double minus = 0.25 * (uc[n - sc] + uc[n]) * (ud[d][m - sdc] + ud[d][m]);
-          conv += (plus - minus) * inv_h[d];
-          lap += (uc[n + sc] - 2 * uc[n] + uc[n - sc]) * inv_h2[d];
-        }
-        if (half_viscous) {
-          out[oh + i] = -conv;
-          half[oh + i] = 0.5 * nu * lap;
-        } else {
-          out[oh + i] = -conv + nu * lap;
-        }
+  const Box& b = state_.h_prev[c][patch].box();
+  double* half = nullptr;
+  std::optional<View> vh;
+  if (half_viscous) {
+    vh.emplace(*half_viscous);
+    half = half_viscous->data().data();
+  }
+  for (int j = b.lo[1]; j < b.hi[1]; ++j, out += b.size(0)) {
+    const long oc = vc.index(b.lo[0], j, k);
+    std::array<long, 3> od{v[0].index(b.lo[0], j, k), v[1].index(b.lo[0], j, k),
+                           v[2].index(b.lo[0], j, k)};
+    const long oh = vh ? vh->index(b.lo[0], j, k) : 0;
+    for (int i = 0; i < b.size(0); ++i) {
+      const long n = oc + i;
+      double conv = 0, lap = 0;
+      for (int d = 0; d < 3; ++d) {
+        const long sc = vc.stride(d), sd = v[d].stride(d), sdc = v[d].stride(c);
+        const long m = od[d] + i;
+        // Fluxes of u_c through the faces of its control volume normal to d: u_c averaged
+        // along d, the transporting u_d averaged along c (Eq 2.18).
+        const double plus = 0.25 * (uc[n] + uc[n + sc]) * (ud[d][m + sd - sdc] + ud[d][m + sd]);
+        const double minus = 0.25 * (uc[n - sc] + uc[n]) * (ud[d][m - sdc] + ud[d][m]);
+        conv += (plus - minus) * inv_h[d];
+        lap += (uc[n + sc] - 2 * uc[n] + uc[n - sc]) * inv_h2[d];
+      }
+      if (half) {
+        out[i] = -conv;
+        half[oh + i] = 0.5 * nu * lap;
+      } else {
+        out[i] = -conv + nu * lap;
       }
     }
+  }
+}
+
+// u* on plane k of component c from H^n there (hn, the plane's cells) and H^(n-1); H^n then
+// becomes the history.
+void NavierStokes::advance_plane(int c, std::size_t q, int k, const double* hn, double r) {
+  CellField& uc = state_.u[c][q];
+  CellField& hp = state_.h_prev[c][q];
+  const bool cn = options_.crank_nicolson;
+  const View vp(state_.p[q]);
+  const double* p = state_.p[q].data().data();
+  const long sp = vp.stride(c);
+  const double rho = props_.density, dt = dt_;
+  const double inv_h = 1.0 / grid_.h(c), f = props_.body_force[c] / rho;
+  const double alpha = cn ? 2.0 / (props_.nu() * dt) : 0.0;
+  Box plane = hp.box();
+  plane.lo[2] = k;
+  plane.hi[2] = k + 1;
+  for_each_cell(plane, [&](int i, int j, int kk) {
+    const long m = vp.index(i, j, kk);
+    const double grad_prev = (p[m] - p[m - sp]) * inv_h / rho;
+    const double h = *hn++;
+    const double extrapolated = r > 0 ? beta_ * h - (r / 2) * hp(i, j, kk) : h;
+    // Eq 2.39's pressure history, or the whole old gradient of the incremental form.
+    const double pressure = cn ? -grad_prev : (r / 2) * grad_prev;
+    const double explicit_part = dt * (extrapolated + pressure + f);
+    if (cn) {
+      CellField& half = helmholtz_rhs_[c][q];
+      half(i, j, kk) = alpha * (uc(i, j, kk) + explicit_part + dt * half(i, j, kk));
+    } else {
+      uc(i, j, kk) += explicit_part;
+    }
+    hp(i, j, kk) = h;
+  });
 }
 
 void NavierStokes::predict(double dt) {
@@ -151,39 +186,35 @@ void NavierStokes::predict(double dt) {
   const double r = state_.dt_prev > 0 ? dt / state_.dt_prev : 0.0;
   dt_ = dt;
   beta_ = 1 + r / 2;
-  const double rho = props_.density;
   const bool cn = options_.crank_nicolson;
-  // All of H^n first: it reads every component of u^n.
-  for (int c = 0; c < 3; ++c)
-    for (std::size_t q = 0; q < h_now_[c].size(); ++q)
-      compute_h(c, q, h_now_[c][q], cn ? &helmholtz_rhs_[c][q] : nullptr);
-  for (int c = 0; c < 3; ++c)
-    for (std::size_t q = 0; q < state_.u[c].size(); ++q) {
-      CellField& uc = state_.u[c][q];
-      const CellField& hn = h_now_[c][q];
-      const CellField& hp = state_.h_prev[c][q];
-      const View vp(state_.p[q]);
-      const double* p = state_.p[q].data().data();
-      const long sp = vp.stride(c);
-      const double inv_h = 1.0 / grid_.h(c), f = props_.body_force[c] / rho;
-      const double alpha = cn ? 2.0 / (props_.nu() * dt) : 0.0;
-      for_each_cell(uc.box(), [&](int i, int j, int k) {
-        const long m = vp.index(i, j, k);
-        const double grad_prev = (p[m] - p[m - sp]) * inv_h / rho;
-        const double extrapolated =
-            r > 0 ? beta_ * hn(i, j, k) - (r / 2) * hp(i, j, k) : hn(i, j, k);
-        // Eq 2.39's pressure history, or the whole old gradient of the incremental form.
-        const double pressure = cn ? -grad_prev : (r / 2) * grad_prev;
-        const double explicit_part = dt * (extrapolated + pressure + f);
-        if (cn) {
-          CellField& half = helmholtz_rhs_[c][q];
-          half(i, j, k) = alpha * (uc(i, j, k) + explicit_part + dt * half(i, j, k));
-        } else {
-          uc(i, j, k) += explicit_part;
-        }
-      });
+  // u* in place, a plane behind H^n: H^n on plane k reads u^n on planes k - 1 .. k + 1 of every
+  // component, so plane k - 1 can take u* once plane k's H^n is made, and H^n needs two planes
+  // of storage, not a field (24 bytes a cell).
+  for (std::size_t q = 0; q < state_.u[0].size(); ++q) {
+    int lo = std::numeric_limits<int>::max(), hi = std::numeric_limits<int>::min();
+    std::array<long, 3> plane{};
+    for (int c = 0; c < 3; ++c) {
+      const Box& b = state_.h_prev[c][q].box();
+      lo = std::min(lo, b.lo[2]);
+      hi = std::max(hi, b.hi[2]);
+      plane[c] = static_cast<long>(b.size(0)) * b.size(1);
+      for (auto& buf : plane_h_[c])
+        buf.resize(plane[c]);
     }
-  std::swap(state_.h_prev, h_now_);
+    const auto holds = [&](int c, int k) {
+      const Box& b = state_.h_prev[c][q].box();
+      return k >= b.lo[2] && k < b.hi[2] && !b.empty();
+    };
+    // Every component's plane k before any plane k - 1 moves (H_z on k reads u_x on k - 1).
+    for (int k = lo; k <= hi; ++k) {
+      for (int c = 0; c < 3; ++c)
+        if (k < hi && holds(c, k))
+          compute_h(c, q, k, plane_h_[c][k & 1].data(), cn ? &helmholtz_rhs_[c][q] : nullptr);
+      for (int c = 0; c < 3; ++c)
+        if (k > lo && holds(c, k - 1))
+          advance_plane(c, q, k - 1, plane_h_[c][(k - 1) & 1].data(), r);
+    }
+  }
   const double t1 = wall_now();
   if (cn)
     for (int c = 0; c < 3; ++c)

@@ -21,6 +21,7 @@
 /// boundary's forcing loop (Eqs 2.53-2.58) can iterate force, u* and p between them.
 #include <array>
 #include <memory>
+#include <vector>
 
 #include "common/log.hpp"
 #include "fluid/boundary_conditions.hpp"
@@ -103,7 +104,8 @@ class NavierStokes {
   const GhostExchange& cell_exchange() const { return exchange_cell_; }
 
  private:
-  void compute_h(int c, std::size_t patch, CellField& h, CellField* half_viscous) const;
+  void compute_h(int c, std::size_t patch, int k, double* out, CellField* half_viscous) const;
+  void advance_plane(int c, std::size_t q, int k, const double* hn, double r);
   void fill_velocity();
   void fill_pressure(PatchField& p, bool increment);
   void viscous_solve(int c, double dt);
@@ -114,7 +116,7 @@ class NavierStokes {
   GhostExchange exchange_cell_;
   std::array<GhostExchange, 3> exchange_face_;
   FlowState state_;
-  std::array<PatchField, 3> h_now_;
+  std::array<std::array<std::vector<double>, 2>, 3> plane_h_;  // H^n on two planes a component
   PatchField rhs_;
   StepOptions options_;
   std::unique_ptr<LinearSolver> poisson_;
