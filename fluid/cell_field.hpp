@@ -2,16 +2,22 @@
 /// One scalar per cell of a rank's box, with `ghosts` layers around it for the stencils that reach
 /// across the box's faces (AMReX's FArrayBox: plain storage, x fastest, indexed in global cells).
 #include <cstddef>
+#include <span>
 #include <vector>
 
 #include "fluid/box.hpp"
 
 namespace urosim::fluid {
 
+/// A view: the storage belongs to the PatchField that made it.
 class CellField {
  public:
-  CellField(const Box& box, int ghosts)
-      : box_(box), grown_(box.grown(ghosts)), ghosts_(ghosts), data_(grown_.num_cells(), 0.0) {}
+  /// storage: box.grown(ghosts).num_cells() values, kept by the caller.
+  CellField(const Box& box, int ghosts, double* storage)
+      : box_(box),
+        grown_(box.grown(ghosts)),
+        ghosts_(ghosts),
+        data_(storage, static_cast<std::size_t>(grown_.num_cells())) {}
 
   const Box& box() const { return box_; }
   /// The box with its ghost layers.
@@ -20,10 +26,11 @@ class CellField {
   /// The value of global cell (i, j, k), inside the grown box.
   double& operator()(int i, int j, int k) { return data_[index(i, j, k)]; }
   double operator()(int i, int j, int k) const { return data_[index(i, j, k)]; }
-  std::vector<double>& data() { return data_; }
-  const std::vector<double>& data() const { return data_; }
+  std::span<double> data() { return data_; }
+  std::span<const double> data() const { return data_; }
 
  private:
+  friend class PatchField;
   std::size_t index(int i, int j, int k) const {
     return (static_cast<std::size_t>(k - grown_.lo[2]) * grown_.size(1) + (j - grown_.lo[1])) *
                grown_.size(0) +
@@ -31,7 +38,7 @@ class CellField {
   }
   Box box_, grown_;
   int ghosts_;
-  std::vector<double> data_;
+  std::span<double> data_;
 };
 
 /// Copies the cells of b (inside f's grown box) into buf, x fastest (hypre's box order too).
@@ -41,15 +48,37 @@ void pack_append(const CellField& f, const Box& b, std::vector<double>& buf);
 /// Writes the cells of b from buf starting at `at`; returns the position after them.
 std::size_t unpack(CellField& f, const Box& b, const std::vector<double>& buf, std::size_t at);
 
-/// One CellField per patch of this rank (AMReX's MultiFab): a field on the whole domain.
+/// One CellField per patch of this rank (AMReX's MultiFab): a field on the whole domain. The
+/// patches lie one after another in one array (each with its ghosts, x fastest), hypre's
+/// layout of a vector on the same boxes: its solvers can work in the field itself.
 class PatchField {
  public:
   PatchField() = default;
   PatchField(const std::vector<Box>& boxes, int ghosts) {
-    patches_.reserve(boxes.size());
+    std::size_t total = 0;
     for (const Box& b : boxes)
-      patches_.emplace_back(b, ghosts);
+      total += static_cast<std::size_t>(b.grown(ghosts).num_cells());
+    storage_.assign(total, 0.0);
+    patches_.reserve(boxes.size());
+    std::size_t at = 0;
+    for (const Box& b : boxes) {
+      patches_.emplace_back(b, ghosts, storage_.data() + at);
+      at += patches_.back().data().size();
+    }
   }
+  PatchField(const PatchField& o) : storage_(o.storage_), patches_(o.patches_) { rebind(); }
+  PatchField& operator=(const PatchField& o) {
+    if (this != &o) {
+      storage_ = o.storage_;
+      patches_ = o.patches_;
+      rebind();
+    }
+    return *this;
+  }
+  // A moved vector keeps its buffer, so the views stay right.
+  PatchField(PatchField&&) noexcept = default;
+  PatchField& operator=(PatchField&&) noexcept = default;
+
   std::size_t size() const { return patches_.size(); }
   CellField& operator[](std::size_t p) { return patches_[p]; }
   const CellField& operator[](std::size_t p) const { return patches_[p]; }
@@ -58,8 +87,19 @@ class PatchField {
   auto begin() const { return patches_.begin(); }
   auto end() const { return patches_.end(); }
   int ghosts() const { return patches_.empty() ? 0 : patches_.front().ghosts(); }
+  /// Every patch's values, ghosts included, patch after patch.
+  std::span<double> storage() { return storage_; }
+  std::span<const double> storage() const { return storage_; }
 
  private:
+  void rebind() {
+    std::size_t at = 0;
+    for (CellField& c : patches_) {
+      c.data_ = std::span<double>(storage_.data() + at, c.data_.size());
+      at += c.data_.size();
+    }
+  }
+  std::vector<double> storage_;
   std::vector<CellField> patches_;
 };
 

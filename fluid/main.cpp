@@ -173,7 +173,7 @@ struct SavedState {
   }
   static void restore(const std::vector<std::vector<Real>>& from, PatchField& f) {
     for (std::size_t q = 0; q < f.size(); ++q)
-      f[q].data().assign(from[q].begin(), from[q].end());
+      std::copy(from[q].begin(), from[q].end(), f[q].data().begin());
   }
   void save(const FlowState& s) {
     for (int c = 0; c < 3; ++c)

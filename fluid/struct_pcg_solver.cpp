@@ -115,48 +115,55 @@ StructPcgSolver::StructPcgSolver(const Decomposition& dec, const std::vector<Box
 
 namespace {
 
-// The fields' storage as hypre lays out a vector on the same one box: the box grown by the
-// ghosts, x fastest, from offset 0. Then the vector can be the field, not a copy of it.
-bool same_layout(hypre_StructVector* v, const CellField& f) {
+// The field's storage as hypre lays out a vector on the same boxes: each box grown by the
+// ghosts, x fastest, one after another in the grid's order. Then the vector can be the field,
+// not a copy of it.
+bool same_layout(hypre_StructVector* v, const PatchField& f) {
   hypre_BoxArray* space = hypre_StructVectorDataSpace(v);
-  if (hypre_BoxArraySize(space) != 1 || hypre_StructVectorDataIndices(v)[0] != 0 ||
-      hypre_StructVectorDataSize(v) != static_cast<HYPRE_Int>(f.data().size()))
+  if (hypre_BoxArraySize(space) != static_cast<HYPRE_Int>(f.size()) ||
+      hypre_StructVectorDataSize(v) != static_cast<HYPRE_Int>(f.storage().size()))
     return false;
-  hypre_Box* box = hypre_BoxArrayBox(space, 0);
-  for (int d = 0; d < 3; ++d)
-    if (hypre_BoxIMin(box)[d] != f.grown().lo[d] || hypre_BoxIMax(box)[d] != f.grown().hi[d] - 1)
+  for (std::size_t q = 0; q < f.size(); ++q) {
+    if (hypre_StructVectorDataIndices(v)[q] != f[q].data().data() - f.storage().data())
       return false;
+    hypre_Box* box = hypre_BoxArrayBox(space, q);
+    for (int d = 0; d < 3; ++d)
+      if (hypre_BoxIMin(box)[d] != f[q].grown().lo[d] ||
+          hypre_BoxIMax(box)[d] != f[q].grown().hi[d] - 1)
+        return false;
+  }
   return true;
 }
 
 }  // namespace
 
-// A rank with one patch lends its storage to hypre (16 bytes a cell saved per solver, and the
-// copies in and out of every solve); one with several patches, whose storage is not one array,
-// copies. Layouts do not change during a run, so the first solve decides for all.
-StructPcgSolver::Vector StructPcgSolver::make_vector(PatchField& f) const {
+// The fields lend their storage to hypre: 16 bytes a cell saved per solver, and the copies in
+// and out of every solve. Layouts do not change during a run, so the first solve decides for
+// all; a layout hypre would not share (never seen) falls back to copies.
+StructPcgSolver::Vector StructPcgSolver::make_vector(PatchField& f, bool ghosts) const {
   Vector out;
   HYPRE_StructVectorCreate(comm_, grid_, &out.handle);
   auto* v = reinterpret_cast<hypre_StructVector*>(out.handle);
-  HYPRE_Int ghosts[6];
-  for (HYPRE_Int& g : ghosts)
-    g = std::max(f.ghosts(), 1);
-  hypre_StructVectorSetNumGhost(v, ghosts);
-  int mine = local_.size() == 1 && f.size() == 1 && f.ghosts() >= 1, all = 0;
+  // x needs a ghost layer for hypre's stencils; b none.
+  HYPRE_Int layers[6];
+  for (HYPRE_Int& g : layers)
+    g = f.ghosts();
+  int mine = f.size() == local_.size() && (!ghosts || f.ghosts() >= 1), all = 0;
+  for (std::size_t q = 0; mine && q < f.size(); ++q)
+    mine = f[q].box().lo == local_[q].lo && f[q].box().hi == local_[q].hi;
   if (mine) {
+    hypre_StructVectorSetNumGhost(v, layers);
     hypre_StructVectorInitializeShell(v);
-    mine = same_layout(v, f[0]);
+    mine = same_layout(v, f);
   }
   // Every rank's hypre vector has to be made alike: shell and borrowed data, or owned.
   MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MIN, comm_);
   if (all) {
-    hypre_StructVectorInitializeData(v, f[0].data().data());
-    out.borrowed = f[0].data().data();
+    hypre_StructVectorInitializeData(v, f.storage().data());
+    out.borrowed = f.storage().data();
   } else {
-    if (mine) {
-      HYPRE_StructVectorDestroy(out.handle);
-      HYPRE_StructVectorCreate(comm_, grid_, &out.handle);
-    }
+    HYPRE_StructVectorDestroy(out.handle);
+    HYPRE_StructVectorCreate(comm_, grid_, &out.handle);
     HYPRE_StructVectorInitialize(out.handle);
   }
   HYPRE_StructVectorAssemble(out.handle);
@@ -165,10 +172,10 @@ StructPcgSolver::Vector StructPcgSolver::make_vector(PatchField& f) const {
 
 void StructPcgSolver::load(Vector& v, PatchField& f) const {
   if (v.borrowed) {
-    if (f.size() != 1 || !same_layout(reinterpret_cast<hypre_StructVector*>(v.handle), f[0]))
+    if (!same_layout(reinterpret_cast<hypre_StructVector*>(v.handle), f))
       throw std::logic_error("StructPcgSolver: a field of another layout than the first solve's");
     // Another field of the same layout (a restored state): hypre reads it where it lies.
-    v.borrowed = f[0].data().data();
+    v.borrowed = f.storage().data();
     hypre_StructVectorData(reinterpret_cast<hypre_StructVector*>(v.handle)) = v.borrowed;
     return;
   }
@@ -231,8 +238,8 @@ void subtract(PatchField& f, const std::vector<Box>& boxes, double value) {
 SolveResult StructPcgSolver::solve(PatchField& b, PatchField& x) {
   if (singular_) subtract(b, local_, mean(b, local_, comm_));
   if (!b_.handle) {
-    b_ = make_vector(b);
-    x_ = make_vector(x);
+    b_ = make_vector(b, false);
+    x_ = make_vector(x, true);
   }
   load(b_, b);
   load(x_, x);

@@ -30,7 +30,7 @@ class StructPcgSolver final : public LinearSolver {
     HYPRE_StructVector handle = nullptr;
     double* borrowed = nullptr;
   };
-  Vector make_vector(PatchField& f) const;
+  Vector make_vector(PatchField& f, bool ghosts) const;
   // Points v at f (borrowed) or copies f's values in.
   void load(Vector& v, PatchField& f) const;
   Vector b_, x_;

@@ -54,20 +54,21 @@ BASELINE_N = 16  # the small grid whose memory stands for the fixed costs (libra
 
 # Bytes the explicit step moves per cell, counted in fluid/navier_stokes.cpp (predict + project
 # less the pressure solve; the boundary fills touch only the surface), as STREAM counts them: a
-# read or a write of a double is 8 B, write-allocate not counted.
-#   predict: H for each component c reads u_x, u_y, u_z and writes H_c        9 R + 3 W
-#            AB2 update for each c reads p, H^n_c, H^(n-1)_c, u_c, writes u_c 12 R + 3 W
+# read or a write of a double is 8 B, write-allocate not counted, each loop's arrays once.
+#   predict: H for each component c reads u_x, u_y, u_z (into two planes)     9 R
+#            AB2 update for each c reads p, H^(n-1)_c, u_c (H^n_c from the
+#            planes) and writes u_c and H^(n-1)_c                            9 R + 6 W
 #   project: right-hand side -rho div u* / (beta dt) reads u_x, u_y, u_z      3 R + 1 W
 #            correction for each c reads p, u_c and writes u_c                 6 R + 3 W
-# 30 reads + 10 writes = 40 doubles = 320 B per cell and step.
-DOUBLES_PER_CELL_STEP = 40
-# Arrays the explicit run keeps per cell (fluid/navier_stokes.hpp, derived_fields.hpp, main.cpp's
-# SavedState, the solvers; as of commit a8d82b2), in doubles: H^n (3), H^(n-1) (3), the Poisson
-# right-hand side and the written fields' scratch (3) without ghost layers; u (3) and p with one;
-# the blow-up guard's copy of u and p in single precision (4 floats = 2 doubles, ghosts included);
-# BoomerAMG's b and x copies (2; PFMG-PCG reads and writes the fields in place). Everything else
-# that grows with the grid is hypre's (matrix, Krylov vectors, multigrid levels).
-OUR_PLAIN, OUR_GHOSTED, OUR_BOOMERAMG = 10, 6, 2
+# 27 reads + 10 writes = 37 doubles = 296 B per cell and step.
+DOUBLES_PER_CELL_STEP = 37
+# Arrays the explicit run keeps per cell (fluid/navier_stokes.hpp, main.cpp's SavedState, the
+# solvers; as of commit 3b0b625), in doubles: H^(n-1) (3) and the Poisson right-hand side (hypre's
+# b) without ghost layers; u (3) and p (hypre's x) with one; the blow-up guard's copy of u and p in
+# single precision (4 floats = 2 doubles, ghosts included); BoomerAMG's b and x copies (2; PFMG-PCG
+# works in the fields). H^n lives in two planes, the written fields are made a slab at a time.
+# Everything else that grows with the grid is hypre's (matrix, Krylov vectors, multigrid levels).
+OUR_PLAIN, OUR_GHOSTED, OUR_BOOMERAMG = 4, 6, 2
 OUR_DOUBLES_PER_CELL = OUR_PLAIN + OUR_GHOSTED
 
 # Earlier figures, printed beside this run's.
