@@ -78,6 +78,10 @@ PEER_RECORDED = {64: 0.3035, 128: 4.7519}
 STREAM_RECORDED = {1: 15.23, 2: 28.77}
 PEER_STEPS = {64: 20, 128: 10}  # as RESULTS.md ran them
 RATIO_TARGET = 0.25             # ours / icoFoam seconds per step
+# Ours beside icoFoam: the Helmholtz solves at icoFoam's U tolerance (1e-5; the pressure stays at
+# its 1e-6), and two PFMG sweeps each way, the faster on this flow developing from rest (a third
+# fewer iterations at 64^3; README, "Pressure").
+PEER_SETS = ['fluid.viscous_solver.tolerance=1e-5', 'fluid.pressure_solver.relax_sweeps=2']
 # Thesis Table 4.2, Domain 4: seconds per fluid step (processes); reduced domain L.1512-1514:
 # Domain 5 went from 160 to 75 s per step with 213 of 413 blocks kept.
 THESIS_D4 = {'apocrita': (150.0, 24), 'archer': (6.0, 32)}
@@ -407,9 +411,9 @@ def foam_velocity(case, n):
     return values.reshape(n, n, n, 3), float(last)
 
 
-def run_peer(n, steps, workdir):
-    """icoFoam through the peer script (its timing), then the same case again with the last step
-    written (the script never writes fields), for the profile. None when OpenFOAM is missing."""
+def run_peer(n, steps, workdir, profile=True):
+    """icoFoam through the peer script (its timing), then (profile) the same case again with the
+    last step written (the script never writes fields). None when OpenFOAM is missing."""
     script = os.path.join(PEERS, 'openfoam', 'cavity3d.sh')
     rundir = os.path.join(workdir, 'peers')
     log('OpenFOAM peer: %s %d 2 %d (run dir %s)' % (script, n, steps, rundir))
@@ -421,6 +425,9 @@ def run_peer(n, steps, workdir):
         return None
     iters = re.search(r'mean over steps 2..\d+ ([\d.]+)', p.stdout)
     peer = {'s_per_step': float(m.group(1)), 'p_iterations': float(iters.group(1)) if iters else None}
+    log('  icoFoam %.4f s/step (%s p iterations per step)' % (peer['s_per_step'], peer['p_iterations']))
+    if not profile:
+        return peer
     case = os.path.join(rundir, 'openfoam', 'cavity3d_N%d_np2_GAMG_default' % n)
     copy = os.path.join(workdir, 'fluid_runs', 'openfoam_N%d_profile' % n)
     shutil.rmtree(copy, ignore_errors=True)
@@ -444,7 +451,6 @@ def run_peer(n, steps, workdir):
     else:
         log('  the peer\'s profile run failed (see %s/log.profile)' % copy)
     shutil.rmtree(copy, ignore_errors=True)  # hundreds of MB of ascii at 128^3
-    log('  icoFoam %.4f s/step (%s p iterations per step)' % (peer['s_per_step'], peer['p_iterations']))
     return peer
 
 
@@ -459,15 +465,22 @@ def table_peer(fluid, sizes, reps, cost_rows, workdir, enabled):
     for n in sizes:
         steps = PEER_STEPS.get(n, 10)
         dt = 0.5 / n
-        peer = run_peer(n, steps, workdir)
-        if peer is None:
-            return rows, 'skipped: OpenFOAM could not be installed or run (see the log above)'
-        runs = []
+        # Peer and ours in turns, each pair in the same few seconds: this machine's speed drifts
+        # by a third over minutes, so the ratio is the median of the pairs' ratios.
+        runs, peers = [], []
         for rep in range(reps):
-            runs.append(check(fluid.run(CAVITY, 2, cavity_sets(n, 'pfmg_pcg', 'crank_nicolson', dt, steps),
+            peer = run_peer(n, steps, workdir, profile=rep == 0)
+            if peer is None:
+                return rows, 'skipped: OpenFOAM could not be installed or run (see the log above)'
+            peers.append(peer)
+            runs.append(check(fluid.run(CAVITY, 2, cavity_sets(n, 'pfmg_pcg', 'crank_nicolson', dt, steps)
+                                        + PEER_SETS,
                                         'peer_n%d_r%d' % (n, rep), dt, keep_fields=rep == reps - 1),
                               'cavity beside the peer'))
-        ours = statistics.median(statistics.median(r['step_seconds']) for r in runs)
+        mine = [statistics.median(r['step_seconds']) for r in runs]
+        ours = statistics.median(mine)
+        ratio = statistics.median(a / b['s_per_step'] for a, b in zip(mine, peers))
+        peer = dict(peers[0], s_per_step=statistics.median(b['s_per_step'] for b in peers))
         u, t_ours = ours_last_velocity(runs[-1]['out'])
         Fluid.drop_fields(runs[-1]['out'])
         row = {'table': 'peer', 'N': n, 'cells': n ** 3, 'ranks': 2, 'steps': steps, 'dt_s': dt,
@@ -479,7 +492,7 @@ def table_peer(fluid, sizes, reps, cost_rows, workdir, enabled):
                    statistics.median(r['summary']['cost']['pressure_solve_seconds_per_step'] for r in runs),
                'peer_s_per_step': peer['s_per_step'], 'peer_p_iterations': peer['p_iterations'],
                'peer_recorded_s_per_step': PEER_RECORDED.get(n),
-               'ratio': ours / peer['s_per_step']}
+               'ratio': ratio, 'pair_ratios': [a / b['s_per_step'] for a, b in zip(mine, peers)]}
         # The explicit step of table 1 (2 ranks, pfmg) taken to the same simulated time.
         expl = next((r for r in cost_rows if r['N'] == n and r['ranks'] == 2
                      and r['method'] == 'pfmg_pcg'), None)
@@ -503,10 +516,11 @@ def format_peer(rows, status, reps):
         return out + ['OpenFOAM peer ' + status + '.']
     out.append(
         'The same cavity, grid, dt = 0.5 / N (lid Courant 0.5) and number of steps. Ours: '
-        'Crank-Nicolson viscous step (the explicit one is refused at this dt), pfmg_pcg, pressure '
-        'and Helmholtz tolerance 1e-6 relative; s/step = the median of the steps after the first '
+        'Crank-Nicolson viscous step (the explicit one is refused at this dt), pfmg_pcg with two '
+        'sweeps each way, pressure tolerance 1e-6 relative (as icoFoam\'s p), Helmholtz 1e-5 (as '
+        'its U); s/step = the median of the steps after the first '
         '(wall between progress lines; median of %d run(s)), as the peer script leaves out its '
-        'first step. "explicit" = table 1\'s explicit step (2 ranks, pfmg) times the steps it '
+        'first step. Peer and ours run in turns; the ratio is the median of the pairs\' ratios. "explicit" = table 1\'s explicit step (2 ranks, pfmg) times the steps it '
         'needs for one of these. Profile: u along x = z = 0.5 (the 4 cells around the line) '
         'after the last step; max |u_ours - u_icoFoam| / U_lid.' % reps)
     out.append('')
@@ -521,7 +535,8 @@ def format_peer(rows, status, reps):
             '%.4f / %.4f' % (r['ours_viscous_s_per_step'], r['ours_pressure_s_per_step']),
             '%.1f' % r['ours_pressure_iterations'], '%.4f' % r['peer_s_per_step'],
             '%.4f' % r['peer_recorded_s_per_step'] if r['peer_recorded_s_per_step'] else '-',
-            '%.3f (%s)' % (r['ratio'], ok),
+            '%.3f (%s; pairs %s)' % (r['ratio'], ok,
+                                     ', '.join('%.3f' % x for x in r.get('pair_ratios', []))),
             '%.4f' % r['explicit_s_per_peer_step'] if r['explicit_s_per_peer_step'] else '-',
             '%.4f (%.3f)' % (r['max_du_over_ulid'], r['at_y_cm']) if 'max_du_over_ulid' in r else '-',
             '%.4f / %.4f' % (r['u_centre_ours'], r['u_centre_peer']) if 'u_centre_ours' in r else '-',
