@@ -82,4 +82,53 @@ void GhostExchange::fill(PatchField& field) const {
   }
 }
 
+void GhostExchange::accumulate(PatchField& field) const {
+  if (ghosts_ == 0) return;
+  // fill() backwards: each ghost piece goes to the patch that owns its cells and is added there.
+  std::vector<MPI_Request> requests;
+  std::map<int, std::vector<double>> in, out;
+  for (const auto& [peer, pieces] : sends_) {
+    std::size_t n = 0;
+    for (const Piece& p : pieces)
+      n += static_cast<std::size_t>(p.box.num_cells());
+    in[peer].resize(n);
+    requests.emplace_back();
+    MPI_Irecv(in[peer].data(), static_cast<int>(n), MPI_DOUBLE, peer, 1, dec_.comm(),
+              &requests.back());
+  }
+  for (const auto& [peer, pieces] : receives_) {
+    std::vector<double>& buf = out[peer];
+    for (const Piece& p : pieces)
+      pack_append(field[p.patch], p.box, buf);
+    requests.emplace_back();
+    MPI_Isend(buf.data(), static_cast<int>(buf.size()), MPI_DOUBLE, peer, 1, dec_.comm(),
+              &requests.back());
+  }
+  for (const Copy& c : copies_) {
+    const CellField& ghost = field[c.to];
+    CellField& owner = field[c.from];
+    for_each_cell(c.to_box, [&](int i, int j, int k) {
+      owner(i - c.shift[0], j - c.shift[1], k - c.shift[2]) += ghost(i, j, k);
+    });
+  }
+  MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+  for (const auto& [peer, pieces] : sends_) {
+    std::size_t at = 0;
+    const std::vector<double>& buf = in.at(peer);
+    for (const Piece& p : pieces)
+      for_each_cell(p.box, [&](int i, int j, int k) { field[p.patch](i, j, k) += buf[at++]; });
+  }
+  // The ghosts' share now lives with the owners.
+  for (CellField& c : field)
+    for (int d = 0; d < 3; ++d)
+      for (int side = 0; side < 2; ++side) {
+        Box layer = c.grown();
+        if (side == 0)
+          layer.hi[d] = c.box().lo[d];
+        else
+          layer.lo[d] = c.box().hi[d];
+        for_each_cell(layer, [&](int i, int j, int k) { c(i, j, k) = 0; });
+      }
+}
+
 }  // namespace urosim::fluid

@@ -20,6 +20,10 @@ class GhostExchange {
   GhostExchange(const Decomposition& dec, Centring centring, int ghosts);
   /// Collective over the decomposition's communicator.
   void fill(PatchField& field) const;
+  /// The reverse (AMReX's SumBoundary): every ghost value is added to the cell that owns it,
+  /// and the ghosts are zeroed; what the immersed boundary spreads past a patch lands where it
+  /// belongs. Ghosts no patch owns are zeroed too. Collective.
+  void accumulate(PatchField& field) const;
 
  private:
   struct Piece {

@@ -1,0 +1,68 @@
+#pragma once
+/// Interpolation I and spreading D between the staggered velocity components and the immersed
+/// boundary's points (thesis 2.4, Eqs 2.51-2.52): for component c at its grid points x (faces
+/// normal to c, cell centres across),
+///   I(u)_k = sum_x u(x) w_k(x),     D(F)(x) = sum_k F_k W_k w_k(x) / (dx dy dz),
+/// w_k(x) = prod_d phi((x_d - X_k,d) / h_d) the kernel's weights (delta_kernel.hpp) and W_k the
+/// point's volume: its area times the cube root of the cell volume (the shell of one cell's
+/// thickness that the point stands for). With the same w in both, D is I's adjoint:
+/// sum_k W_k F_k . I(u)_k = sum_x u . D(F) dx dy dz, and the spread force's total is the points'.
+///
+/// Near a non-periodic face of the box (the lumen meeting the inlet or the outlet) a kernel is
+/// cut at the domain's last grid points (a face-normal component's boundary faces included) and
+/// its weights along that direction are scaled to sum to one again, so both identities still
+/// hold; across a periodic face it wraps through the ghosts. A kernel that would reach a removed
+/// block of a reduced domain is an error naming the point.
+///
+/// The fields need delta_ghosts(kernel) ghost layers; interpolate() wants them filled, spread()
+/// adds into them and hands their share to the patches that own those cells.
+#include <array>
+#include <span>
+#include <vector>
+
+#include "fluid/cell_field.hpp"
+#include "fluid/decomposition.hpp"
+#include "fluid/delta_kernel.hpp"
+#include "fluid/ghost_exchange.hpp"
+#include "fluid/grid.hpp"
+
+namespace urosim::fluid {
+
+struct IbPoint {
+  std::array<double, 3> x{};  ///< cm
+  double volume = 0;          ///< W: area x cube root of the cell volume (cm3)
+};
+
+/// The ghost layers a kernel needs on every field it reads or spreads into.
+int delta_ghosts(DeltaKernel kernel);
+
+class IbTransfer {
+ public:
+  IbTransfer(const Grid& grid, const Decomposition& dec, DeltaKernel kernel);
+
+  /// The local patch whose cells hold x, or -1 (another rank's, or outside the grid).
+  int patch_of(const std::array<double, 3>& x) const;
+  /// out[k] = I(u) at point k (each held by this rank). u's ghosts filled.
+  void interpolate(const std::array<PatchField, 3>& u, std::span<const IbPoint> points,
+                   std::span<std::array<double, 3>> out) const;
+  /// f += D(values); collective (the ghosts' share goes to its owners).
+  void spread(std::span<const IbPoint> points, std::span<const std::array<double, 3>> values,
+              std::array<PatchField, 3>& f) const;
+
+  DeltaKernel kernel() const { return kernel_; }
+
+ private:
+  struct Stencil {
+    int patch = -1;
+    std::array<int, 3> first{};                     // the first grid index along each direction
+    std::array<int, 3> count{};                     // how many (<= 4)
+    std::array<std::array<double, 4>, 3> weight{};  // along each direction, summing to 1
+  };
+  Stencil stencil(int c, const std::array<double, 3>& x) const;
+  Grid grid_;
+  const Decomposition& dec_;
+  DeltaKernel kernel_;
+  std::array<GhostExchange, 3> exchange_;
+};
+
+}  // namespace urosim::fluid

@@ -1,0 +1,246 @@
+// The immersed boundary's kernels (fluid/delta_kernel.hpp) and transfers (fluid/ib_transfer.hpp),
+// on whatever number of ranks ctest starts (issue 5, test 4: partition of unity and first moments
+// of each kernel; D and I adjoint; the spread total equals the points' total; the same on any
+// number of ranks).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+
+#include "common/error.hpp"
+#include "fluid/decomposition.hpp"
+#include "fluid/delta_kernel.hpp"
+#include "fluid/ghost_exchange.hpp"
+#include "fluid/grid.hpp"
+#include "fluid/ib_transfer.hpp"
+
+namespace urosim::fluid {
+namespace {
+
+constexpr DeltaKernel kKernels[] = {DeltaKernel::kRoma3, DeltaKernel::kPeskin4,
+                                    DeltaKernel::kPeskin4Cosine};
+
+// Sums over the grid points j a kernel reaches from r (every integer within its half-width).
+template <typename F>
+double over_points(DeltaKernel k, double r, F&& f) {
+  double sum = 0;
+  for (int j = static_cast<int>(std::floor(r)) - 3; j <= static_cast<int>(std::floor(r)) + 3; ++j)
+    sum += f(j, delta_phi(k, j - r));
+  return sum;
+}
+
+// Partition of unity for every shift, to round-off; the first moment zero for the kernels that
+// claim it (roma_3, peskin_4) and at most 0.0211 for the cosine one (its documented defect, the
+// largest near shifts 0.21 and 0.79); sum phi^2 = 1/2 (roma_3) and 3/8 (peskin_4); the even and odd
+// points' sums 1/2 each for the 4-point kernels.
+TEST(DeltaKernel, MomentsOverEveryShift) {
+  for (DeltaKernel k : kKernels) {
+    double worst_first = 0;
+    for (int n = 0; n <= 200; ++n) {
+      const double r = n / 200.0 + 0.37;
+      EXPECT_NEAR(over_points(k, r, [](int, double p) { return p; }), 1.0, 1e-14);
+      const double first = over_points(k, r, [r](int j, double p) { return (j - r) * p; });
+      worst_first = std::max(worst_first, std::abs(first));
+      const double squares = over_points(k, r, [](int, double p) { return p * p; });
+      if (k == DeltaKernel::kRoma3) {
+        EXPECT_NEAR(squares, 0.5, 1e-14);
+      } else {
+        if (k == DeltaKernel::kPeskin4) {
+          EXPECT_NEAR(squares, 0.375, 1e-14);
+        }
+        EXPECT_NEAR(over_points(k, r, [](int j, double p) { return j % 2 == 0 ? p : 0.0; }), 0.5,
+                    1e-14);
+      }
+    }
+    if (k == DeltaKernel::kPeskin4Cosine) {
+      EXPECT_GT(worst_first, 0.020);
+      EXPECT_LT(worst_first, 0.0211);
+    } else {
+      EXPECT_LT(worst_first, 1e-14);
+    }
+    EXPECT_EQ(delta_phi(k, delta_half_width(k)), 0.0);
+  }
+  EXPECT_EQ(delta_kernel("peskin_4"), DeltaKernel::kPeskin4);
+  EXPECT_THROW(delta_kernel("peskin4"), InputError);
+}
+
+// A smooth deterministic value for every face of component c (global indices), so that every
+// rank count holds the same field.
+double value_at(int c, int i, int j, int k) {
+  return std::sin(0.7 * i + 1.3 * c) + std::cos(0.4 * j - 0.2 * k) + 0.05 * (c + 1) * k;
+}
+
+struct Scene {
+  Grid grid;
+  Decomposition dec;
+  IbTransfer transfer;
+  std::array<PatchField, 3> u, f;
+  Scene(DeltaKernel kernel, std::array<bool, 3> periodic)
+      : grid{{12, 10, 9}, {0, 0, 0}, {1.2, 0.5, 0.9}, periodic},
+        dec(MPI_COMM_WORLD, grid.cells, grid.periodic),
+        transfer(grid, dec, kernel) {
+    for (int c = 0; c < 3; ++c) {
+      u[c] = PatchField(centred_boxes(dec, face_centring(c)), delta_ghosts(kernel));
+      f[c] = PatchField(centred_boxes(dec, face_centring(c)), delta_ghosts(kernel));
+      for (CellField& p : u[c])
+        for_each_cell(p.box(), [&](int i, int j, int k) { p(i, j, k) = value_at(c, i, j, k); });
+      GhostExchange(dec, face_centring(c), delta_ghosts(kernel)).fill(u[c]);
+    }
+  }
+};
+
+// Points spread over the whole box, near its faces too (the truncated kernels), each held by the
+// rank whose cells hold it; the same list on every rank, so that any rank count sees them all.
+std::vector<IbPoint> all_points(const Grid& g) {
+  std::vector<IbPoint> out;
+  for (int n = 0; n < 97; ++n) {
+    const double a = std::fmod(0.6180339887 * n, 1.0), b = std::fmod(0.7548776662 * n, 1.0),
+                 c = std::fmod(0.5698402910 * n, 1.0);
+    out.push_back({{g.lower[0] + (0.001 + 0.998 * a) * (g.upper[0] - g.lower[0]),
+                    g.lower[1] + (0.001 + 0.998 * b) * (g.upper[1] - g.lower[1]),
+                    g.lower[2] + (0.001 + 0.998 * c) * (g.upper[2] - g.lower[2])},
+                   1e-3 * (1 + n % 5)});
+  }
+  return out;
+}
+
+std::vector<std::array<double, 3>> forces(std::size_t n) {
+  std::vector<std::array<double, 3>> out(n);
+  for (std::size_t k = 0; k < n; ++k)
+    out[k] = {std::sin(1.0 + k), std::cos(2.0 * k), 0.5 - std::fmod(0.37 * k, 1.0)};
+  return out;
+}
+
+double sum_all(double v) {
+  double all = 0;
+  MPI_Allreduce(&v, &all, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  return all;
+}
+
+class IbTransferKernels
+    : public ::testing::TestWithParam<std::tuple<DeltaKernel, std::array<bool, 3>>> {};
+
+// sum_k W_k F_k . I(u)_k = sum_x u . D(F) dV over all ranks (1e-13 relative), and the spread
+// total is the points' total component by component (1e-13): with truncated kernels at the
+// walls and wrapped ones across the periodic faces.
+TEST_P(IbTransferKernels, SpreadIsTheAdjointOfInterpolationAndConservesTheTotal) {
+  const auto [kernel, periodic] = GetParam();
+  Scene s(kernel, periodic);
+  std::vector<IbPoint> mine;
+  const auto points = all_points(s.grid);
+  const auto all_forces = forces(points.size());
+  std::vector<std::array<double, 3>> my_forces;
+  for (std::size_t k = 0; k < points.size(); ++k)
+    if (s.transfer.patch_of(points[k].x) >= 0) {
+      mine.push_back(points[k]);
+      my_forces.push_back(all_forces[k]);
+    }
+  EXPECT_EQ(sum_all(static_cast<double>(mine.size())), static_cast<double>(points.size()));
+  std::vector<std::array<double, 3>> interpolated(mine.size());
+  s.transfer.interpolate(s.u, mine, interpolated);
+  s.transfer.spread(mine, my_forces, s.f);
+
+  double on_points = 0, scale = 0;
+  std::array<double, 3> point_total{}, grid_total{};
+  for (std::size_t k = 0; k < mine.size(); ++k)
+    for (int c = 0; c < 3; ++c) {
+      on_points += mine[k].volume * my_forces[k][c] * interpolated[k][c];
+      scale += std::abs(mine[k].volume * my_forces[k][c] * interpolated[k][c]);
+      point_total[c] += mine[k].volume * my_forces[k][c];
+    }
+  const double dv = s.grid.cell_volume();
+  double on_grid = 0;
+  for (int c = 0; c < 3; ++c)
+    for (std::size_t q = 0; q < s.f[c].size(); ++q)
+      for_each_cell(s.f[c][q].box(), [&](int i, int j, int k) {
+        on_grid += s.u[c][q](i, j, k) * s.f[c][q](i, j, k) * dv;
+        grid_total[c] += s.f[c][q](i, j, k) * dv;
+      });
+  on_points = sum_all(on_points);
+  scale = sum_all(scale);
+  EXPECT_NEAR(sum_all(on_grid), on_points, 1e-13 * scale);
+  for (int c = 0; c < 3; ++c) {
+    const double want = sum_all(point_total[c]);
+    EXPECT_NEAR(sum_all(grid_total[c]), want, 1e-13 * std::abs(want) + 1e-18) << c;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    IbTransfer, IbTransferKernels,
+    ::testing::Combine(::testing::ValuesIn(kKernels),
+                       ::testing::Values(std::array<bool, 3>{false, false, false},
+                                         std::array<bool, 3>{true, false, true})));
+
+// Kernels with a zero first moment interpolate a linear field exactly wherever the kernel is
+// whole, and so does a truncated one renormalised at a wall only to first order: checked in the
+// interior (1e-13).
+TEST(IbTransfer, ZeroFirstMomentKernelsInterpolateALinearFieldExactly) {
+  for (DeltaKernel kernel : {DeltaKernel::kRoma3, DeltaKernel::kPeskin4}) {
+    Scene s(kernel, {false, false, false});
+    const auto linear = [&](int c, const std::array<double, 3>& x) {
+      return 0.3 + (c + 1) * x[0] - 2 * x[1] + 0.5 * c * x[2];
+    };
+    for (int c = 0; c < 3; ++c)
+      for (CellField& p : s.u[c])
+        for_each_cell(p.grown(), [&](int i, int j, int k) {
+          std::array<double, 3> x{s.grid.centre(0, i), s.grid.centre(1, j), s.grid.centre(2, k)};
+          x[c] = s.grid.face(c, std::array<int, 3>{i, j, k}[c]);
+          p(i, j, k) = linear(c, x);
+        });
+    std::vector<IbPoint> mine;
+    for (const IbPoint& p : all_points(s.grid)) {
+      bool inside = true;
+      for (int d = 0; d < 3; ++d)
+        inside = inside && p.x[d] > s.grid.lower[d] + 3 * s.grid.h(d) &&
+                 p.x[d] < s.grid.upper[d] - 3 * s.grid.h(d);
+      if (inside && s.transfer.patch_of(p.x) >= 0) mine.push_back(p);
+    }
+    std::vector<std::array<double, 3>> out(mine.size());
+    s.transfer.interpolate(s.u, mine, out);
+    for (std::size_t k = 0; k < mine.size(); ++k)
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(out[k][c], linear(c, mine[k].x), 1e-13);
+  }
+}
+
+// The interpolated values of every point do not depend on how many ranks hold the grid: each
+// rank's points, gathered, against a one-rank transfer on this rank alone (1e-14).
+TEST(IbTransfer, SameValuesOnAnyNumberOfRanks) {
+  Scene s(DeltaKernel::kPeskin4, {true, false, false});
+  const auto points = all_points(s.grid);
+  std::vector<double> mine(points.size() * 3, 0.0), all(points.size() * 3, 0.0);
+  for (std::size_t k = 0; k < points.size(); ++k)
+    if (s.transfer.patch_of(points[k].x) >= 0) {
+      std::array<double, 3> v{};
+      s.transfer.interpolate(s.u, std::span(&points[k], 1), std::span(&v, 1));
+      for (int c = 0; c < 3; ++c)
+        mine[3 * k + c] = v[c];
+    }
+  MPI_Allreduce(mine.data(), all.data(), static_cast<int>(mine.size()), MPI_DOUBLE, MPI_SUM,
+                MPI_COMM_WORLD);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm one;
+  MPI_Comm_split(MPI_COMM_WORLD, rank, 0, &one);
+  {
+    const Grid g = s.grid;
+    const Decomposition dec(one, g.cells, g.periodic);
+    const IbTransfer t(g, dec, DeltaKernel::kPeskin4);
+    std::array<PatchField, 3> u;
+    for (int c = 0; c < 3; ++c) {
+      u[c] = PatchField(centred_boxes(dec, face_centring(c)), 2);
+      for (CellField& p : u[c])
+        for_each_cell(p.box(), [&](int i, int j, int k) { p(i, j, k) = value_at(c, i, j, k); });
+      GhostExchange(dec, face_centring(c), 2).fill(u[c]);
+    }
+    std::vector<std::array<double, 3>> ref(points.size());
+    t.interpolate(u, points, ref);
+    for (std::size_t k = 0; k < points.size(); ++k)
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(all[3 * k + c], ref[k][c], 1e-14) << k << " " << c;
+  }
+  MPI_Comm_free(&one);
+}
+
+}  // namespace
+}  // namespace urosim::fluid
