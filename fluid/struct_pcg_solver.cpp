@@ -160,7 +160,7 @@ StructPcgSolver::Vector StructPcgSolver::make_vector(PatchField& f, bool ghosts)
   MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MIN, comm_);
   if (all) {
     hypre_StructVectorInitializeData(v, f.storage().data());
-    out.borrowed = f.storage().data();
+    out.borrowed = true;
   } else {
     HYPRE_StructVectorDestroy(out.handle);
     HYPRE_StructVectorCreate(comm_, grid_, &out.handle);
@@ -175,8 +175,7 @@ void StructPcgSolver::load(Vector& v, PatchField& f) const {
     if (!same_layout(reinterpret_cast<hypre_StructVector*>(v.handle), f))
       throw std::logic_error("StructPcgSolver: a field of another layout than the first solve's");
     // Another field of the same layout (a restored state): hypre reads it where it lies.
-    v.borrowed = f.storage().data();
-    hypre_StructVectorData(reinterpret_cast<hypre_StructVector*>(v.handle)) = v.borrowed;
+    hypre_StructVectorData(reinterpret_cast<hypre_StructVector*>(v.handle)) = f.storage().data();
     return;
   }
   std::array<HYPRE_Int, 3> lo{}, hi{}, glo{}, ghi{};

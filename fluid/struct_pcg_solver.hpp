@@ -25,10 +25,10 @@ class StructPcgSolver final : public LinearSolver {
   HYPRE_StructGrid grid_ = nullptr;
   HYPRE_StructStencil stencil_ = nullptr;
   HYPRE_StructMatrix a_ = nullptr;
-  // A hypre vector, on a field's storage when `borrowed` is (the field's data) or on its own.
+  // A hypre vector, on a field's storage (borrowed) or on its own.
   struct Vector {
     HYPRE_StructVector handle = nullptr;
-    double* borrowed = nullptr;
+    bool borrowed = false;
   };
   Vector make_vector(PatchField& f, bool ghosts) const;
   // Points v at f (borrowed) or copies f's values in.
