@@ -95,6 +95,27 @@ void IbTransfer::interpolate(const std::array<PatchField, 3>& u, std::span<const
     }
 }
 
+void IbTransfer::interpolate_gradient(const PatchField& p, std::span<const IbPoint> points,
+                                      std::span<std::array<double, 3>> out) const {
+  for (std::size_t k = 0; k < points.size(); ++k)
+    for (int c = 0; c < 3; ++c) {
+      const Stencil s = stencil(c, points[k].x);
+      const CellField& f = p[s.patch];
+      std::array<int, 3> back{};
+      back[c] = 1;
+      double sum = 0;
+      for (int e = 0; e < s.count[2]; ++e)
+        for (int b = 0; b < s.count[1]; ++b) {
+          const double wyz = s.weight[1][b] * s.weight[2][e];
+          for (int a = 0; a < s.count[0]; ++a) {
+            const int i = s.first[0] + a, j = s.first[1] + b, l = s.first[2] + e;
+            sum += s.weight[0][a] * wyz * (f(i, j, l) - f(i - back[0], j - back[1], l - back[2]));
+          }
+        }
+      out[k][c] = sum / grid_.h(c);
+    }
+}
+
 void IbTransfer::spread(std::span<const IbPoint> points,
                         std::span<const std::array<double, 3>> values,
                         std::array<PatchField, 3>& f) const {

@@ -45,6 +45,10 @@ class IbTransfer {
   /// out[k] = I(u) at point k (each held by this rank). u's ghosts filled.
   void interpolate(const std::array<PatchField, 3>& u, std::span<const IbPoint> points,
                    std::span<std::array<double, 3>> out) const;
+  /// out[k] = I(grad p): each component of the face gradient (p(i) - p(i - e_c)) / h_c of the
+  /// cell field p (ghosts filled), interpolated as that component is.
+  void interpolate_gradient(const PatchField& p, std::span<const IbPoint> points,
+                            std::span<std::array<double, 3>> out) const;
   /// f += D(values); collective (the ghosts' share goes to its owners).
   void spread(std::span<const IbPoint> points, std::span<const std::array<double, 3>> values,
               std::array<PatchField, 3>& f) const;

@@ -169,7 +169,8 @@ void NavierStokes::advance_plane(int c, std::size_t q, int k, const double* hn, 
     const double extrapolated = r > 0 ? beta_ * h - (r / 2) * hp(i, j, kk) : h;
     // Eq 2.39's pressure history, or the whole old gradient of the incremental form.
     const double pressure = cn ? -grad_prev : (r / 2) * grad_prev;
-    const double explicit_part = dt * (extrapolated + pressure + f);
+    const double forced = forcing_ ? f + (*forcing_)[c][q](i, j, kk) : f;
+    const double explicit_part = dt * (extrapolated + pressure + forced);
     if (cn) {
       CellField& half = helmholtz_rhs_[c][q];
       half(i, j, kk) = alpha * (uc(i, j, kk) + explicit_part + dt * half(i, j, kk));
@@ -321,6 +322,12 @@ void NavierStokes::viscous_solve(int c, double dt) {
 }
 
 SolveResult NavierStokes::project() {
+  const SolveResult result = solve_pressure();
+  correct();
+  return result;
+}
+
+SolveResult NavierStokes::solve_pressure() {
   const double t0 = wall_now();
   auto& u = state_.u;
   for (int d = 0; d < 3; ++d)
@@ -356,6 +363,25 @@ SolveResult NavierStokes::project() {
   const SolveResult result = poisson_->solve(rhs_, solved);
   const double t2 = wall_now();
   fill_pressure(solved, /*increment=*/cn);
+  timers_.add("pressure_solve", t2 - t1);
+  timers_.add("correct", t1 - t0 + wall_now() - t2);
+  return result;
+}
+
+double NavierStokes::correction_factor() const {
+  return (options_.crank_nicolson ? dt_ : beta_ * dt_) / props_.density;
+}
+
+const PatchField& NavierStokes::correcting_pressure() const {
+  return options_.crank_nicolson ? increment_ : state_.p;
+}
+
+void NavierStokes::correct() {
+  const double t0 = wall_now();
+  auto& u = state_.u;
+  const bool cn = options_.crank_nicolson;
+  const double step_factor = cn ? dt_ : beta_ * dt_;
+  const PatchField& solved = correcting_pressure();
   const double rho = props_.density;
   for (int c = 0; c < 3; ++c)
     for (std::size_t q = 0; q < u[c].size(); ++q) {
@@ -381,9 +407,7 @@ SolveResult NavierStokes::project() {
   state_.time += dt_;
   state_.step += 1;
   state_.dt_prev = dt_;
-  timers_.add("pressure_solve", t2 - t1);
-  timers_.add("correct", t1 - t0 + wall_now() - t2);
-  return result;
+  timers_.add("correct", wall_now() - t0);
 }
 
 double NavierStokes::divergence(std::size_t q, int i, int j, int k) const {

@@ -89,8 +89,22 @@ class NavierStokes {
 
   /// u* from u^n (in place in state().u), for a step of dt.
   void predict(double dt);
+  /// A force per unit mass on the faces (cm/s2, each component on its own faces), added to the
+  /// body force in every predict() from now on; null: none. The immersed boundary's last force
+  /// goes here, inside the Crank-Nicolson solve: added after it, its steady state would carry an
+  /// error nu dt / 2 Lap f, of the order of nu dt / h^2 next to a wall.
+  void set_forcing(const std::array<PatchField, 3>* f) { forcing_ = f; }
   /// Solves p^n, corrects u* to u^(n+1), fills the boundaries and advances time and step.
   SolveResult project();
+  /// project() in two: the pressure (or, under Crank-Nicolson, its increment) from div u as it
+  /// stands, ghosts filled, u untouched; then u -= correction_factor() grad of it, the
+  /// boundaries, time and step. The immersed boundary's loop solves several times between.
+  SolveResult solve_pressure();
+  void correct();
+  /// The field correct() takes the gradient of (p, or the increment phi) and its factor
+  /// (beta dt / rho, or dt / rho), valid after predict().
+  const PatchField& correcting_pressure() const;
+  double correction_factor() const;
   SolveResult step(double dt) {
     predict(dt);
     return project();
@@ -129,7 +143,9 @@ class NavierStokes {
   SolveResult last_viscous_;
   Timers timers_;
   double dt_ = 0, beta_ = 1;
-  double boundary_rate_ = 0;  // the largest |v_d| / h_d of a wall or an inflow, 1/s
+  double boundary_rate_ = 0;
+  const std::array<PatchField, 3>* forcing_ =
+      nullptr;  // the largest |v_d| / h_d of a wall or an inflow, 1/s
 };
 
 }  // namespace urosim::fluid
