@@ -14,8 +14,8 @@
 /// stay, 28% of the centre speed in the channel test at 80 cells). Eq 2.54 as printed takes the
 /// force afresh from u* each time, which leaves the slip at the points at (1 - I D) of the first
 /// one; accumulating it drives the slip to zero (the test demands 1e-3 of the mean speed).
-/// Each p^k goes to the pressure solver's tolerance, or (`single_pass`, the thesis's variant,
-/// errata.md) stops after one iteration of it, "regardless of convergence".
+/// Each p^k goes to the pressure solver's tolerance (the thesis's one pass "regardless of
+/// convergence", errata.md, is not built yet).
 #include <array>
 #include <span>
 #include <vector>
