@@ -205,6 +205,7 @@ BoomerAmgPcgSolver::BoomerAmgPcgSolver(const Decomposition& dec, const std::vect
   HYPRE_ParCSRPCGCreate(comm_, &pcg_);
   HYPRE_ParCSRPCGSetTol(pcg_, options.tolerance);
   HYPRE_ParCSRPCGSetMaxIter(pcg_, options.max_iterations);
+  max_iterations_ = options.max_iterations;
   HYPRE_ParCSRPCGSetTwoNorm(pcg_, 1);
   HYPRE_ParCSRPCGSetPrintLevel(pcg_, 0);
   if (shifted_condition(problem) < kDiagonalEnough) {
@@ -283,6 +284,13 @@ SolveResult BoomerAmgPcgSolver::solve(PatchField& b, PatchField& x) {
   std::size_t at = 0;
   for (std::size_t p = 0; p < local_.size(); ++p)
     at = unpack(x[p], local_[p], x_buf_, at);
+  return r;
+}
+
+SolveResult BoomerAmgPcgSolver::solve_capped(PatchField& b, PatchField& x, int max_iterations) {
+  HYPRE_ParCSRPCGSetMaxIter(pcg_, max_iterations);
+  const SolveResult r = solve(b, x);
+  HYPRE_ParCSRPCGSetMaxIter(pcg_, max_iterations_);
   return r;
 }
 

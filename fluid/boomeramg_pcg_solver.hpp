@@ -30,9 +30,11 @@ class BoomerAmgPcgSolver final : public LinearSolver {
   BoomerAmgPcgSolver& operator=(const BoomerAmgPcgSolver&) = delete;
 
   SolveResult solve(PatchField& b, PatchField& x) override;
+  SolveResult solve_capped(PatchField& b, PatchField& x, int max_iterations) override;
   bool singular() const override { return singular_; }
 
  private:
+  int max_iterations_ = 0;
   // The preconditioner CG calls for a singular system: one V-cycle, then the output's mean
   // removed. `self` is this solver (hypre hands the precond_data back untouched).
   static HYPRE_Int mean_free_vcycle(HYPRE_Solver self, HYPRE_ParCSRMatrix a, HYPRE_ParVector r,

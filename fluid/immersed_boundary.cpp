@@ -87,8 +87,8 @@ IbStepResult ImmersedBoundary::step(double dt) {
           force_field_[d][q](i, j, l) += spread_[d][q](i, j, l);
         });
   };
-  const auto solve = [&] {
-    result.pressure = ns_.solve_pressure();
+  const auto solve = [&](bool full) {
+    result.pressure = ns_.solve_pressure(full || !options_.single_pass ? 0 : 1);
     result.pressure_iterations += result.pressure.iterations;
     solved = true;
   };
@@ -123,9 +123,9 @@ IbStepResult ImmersedBoundary::step(double dt) {
     }
     // u_bar += dt D(update) (Eq 2.56), then p from it (Eq 2.57).
     add_spread(update_);
-    solve();
+    solve(false);
   }
-  if (!solved) solve();
+  if (!solved || options_.single_pass) solve(true);
   ns_.correct();  // Eq 2.58
   return result;
 }

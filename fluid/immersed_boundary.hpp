@@ -14,8 +14,9 @@
 /// stay, 28% of the centre speed in the channel test at 80 cells). Eq 2.54 as printed takes the
 /// force afresh from u* each time, which leaves the slip at the points at (1 - I D) of the first
 /// one; accumulating it drives the slip to zero (the test demands 1e-3 of the mean speed).
-/// Each p^k goes to the pressure solver's tolerance (the thesis's one pass "regardless of
-/// convergence", errata.md, is not built yet).
+/// Each p^k goes to the pressure solver's tolerance, or (`single_pass`, the thesis's variant,
+/// errata.md) stops after one solver iteration; then the loop's last p is solved to the
+/// tolerance before the correction, our reading: otherwise div u^(n+1) keeps that pass's error.
 #include <array>
 #include <span>
 #include <vector>
@@ -29,6 +30,9 @@ struct IbOptions {
   DeltaKernel kernel = DeltaKernel::kPeskin4;
   double tolerance = 1e-4;  ///< max |V - U| over the flow's speed at which the loop stops
   int max_iterations = 50;  ///< the cap (reported when reached)
+  /// The thesis's inner pressure: one solver iteration per forcing iteration "regardless of
+  /// convergence"; the step's last solve still goes to the tolerance (div u stays at it).
+  bool single_pass = false;
 };
 
 struct IbStepResult {

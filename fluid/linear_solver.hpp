@@ -35,6 +35,9 @@ class LinearSolver {
   /// given (a warm start). x's ghosts come back undefined (hypre may work in them): refill
   /// them. b is scratch: a singular system's loses its mean. Collective.
   virtual SolveResult solve(PatchField& b, PatchField& x) = 0;
+  /// solve() stopped after at most `max_iterations` whatever the residual (the immersed
+  /// boundary's inner pass, as the thesis takes it).
+  virtual SolveResult solve_capped(PatchField& b, PatchField& x, int max_iterations) = 0;
   virtual bool singular() const = 0;
 };
 

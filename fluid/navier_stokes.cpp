@@ -327,7 +327,7 @@ SolveResult NavierStokes::project() {
   return result;
 }
 
-SolveResult NavierStokes::solve_pressure() {
+SolveResult NavierStokes::solve_pressure(int max_iterations) {
   const double t0 = wall_now();
   auto& u = state_.u;
   for (int d = 0; d < 3; ++d)
@@ -360,7 +360,9 @@ SolveResult NavierStokes::solve_pressure() {
   }
   PatchField& solved = cn ? increment_ : state_.p;
   const double t1 = wall_now();
-  const SolveResult result = poisson_->solve(rhs_, solved);
+  const SolveResult result = max_iterations > 0
+                                 ? poisson_->solve_capped(rhs_, solved, max_iterations)
+                                 : poisson_->solve(rhs_, solved);
   const double t2 = wall_now();
   fill_pressure(solved, /*increment=*/cn);
   timers_.add("pressure_solve", t2 - t1);

@@ -99,7 +99,8 @@ class NavierStokes {
   /// project() in two: the pressure (or, under Crank-Nicolson, its increment) from div u as it
   /// stands, ghosts filled, u untouched; then u -= correction_factor() grad of it, the
   /// boundaries, time and step. The immersed boundary's loop solves several times between.
-  SolveResult solve_pressure();
+  /// max_iterations > 0: the solve stops after at most that many, converged or not.
+  SolveResult solve_pressure(int max_iterations = 0);
   void correct();
   /// The field correct() takes the gradient of (p, or the increment phi) and its factor
   /// (beta dt / rho, or dt / rho), valid after predict().

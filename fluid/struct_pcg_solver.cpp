@@ -75,6 +75,7 @@ StructPcgSolver::StructPcgSolver(const Decomposition& dec, const std::vector<Box
   HYPRE_StructPCGCreate(comm_, &pcg_);
   HYPRE_StructPCGSetTol(pcg_, options.tolerance);
   HYPRE_StructPCGSetMaxIter(pcg_, options.max_iterations);
+  max_iterations_ = options.max_iterations;
   HYPRE_StructPCGSetTwoNorm(pcg_, 1);
   if (shifted_condition(problem) < kDiagonalEnough) {
     // A well-conditioned Helmholtz system: diagonal scaling, no hierarchy to build or cycle.
@@ -263,6 +264,13 @@ SolveResult StructPcgSolver::solve(PatchField& b, PatchField& x) {
     }
   }
   if (singular_) subtract(x, local_, mean(x, local_, comm_));
+  return r;
+}
+
+SolveResult StructPcgSolver::solve_capped(PatchField& b, PatchField& x, int max_iterations) {
+  HYPRE_StructPCGSetMaxIter(pcg_, max_iterations);
+  const SolveResult r = solve(b, x);
+  HYPRE_StructPCGSetMaxIter(pcg_, max_iterations_);
   return r;
 }
 

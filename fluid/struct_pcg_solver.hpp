@@ -16,6 +16,7 @@ class StructPcgSolver final : public LinearSolver {
   StructPcgSolver& operator=(const StructPcgSolver&) = delete;
 
   SolveResult solve(PatchField& b, PatchField& x) override;
+  SolveResult solve_capped(PatchField& b, PatchField& x, int max_iterations) override;
   bool singular() const override { return singular_; }
 
  private:
@@ -35,6 +36,7 @@ class StructPcgSolver final : public LinearSolver {
   void load(Vector& v, PatchField& f) const;
   Vector b_, x_;
   bool set_up_ = false;
+  int max_iterations_ = 0;
   HYPRE_StructSolver pcg_ = nullptr, pfmg_ = nullptr;
   HYPRE_StructVector ones_ = nullptr;  // the null space of a singular system
   double rows_ = 0;

@@ -24,7 +24,7 @@ struct Channel {
   NavierStokes ns;
   ImmersedBoundary ib;
   // ny cells across the 1 cm box, cubic cells, 4 of them along x and z.
-  explicit Channel(int ny)
+  Channel(int ny, bool single_pass)
       : grid{{4, ny, 4}, {0, 0, 0}, {4.0 / ny, 1.0, 4.0 / ny}, {true, false, true}},
         dec(MPI_COMM_WORLD, grid.cells, grid.periodic, {1, 0, 1}),  // ranks across the planes
         bc(grid,
@@ -47,7 +47,7 @@ struct Channel {
               return o;
             }(),
             2),
-        ib(ns, IbOptions{DeltaKernel::kPeskin4, 1e-4, 200}) {
+        ib(ns, IbOptions{DeltaKernel::kPeskin4, 1e-4, 200, single_pass}) {
     // Points a cell apart on each plane, each standing for h x h of it and one cell thick.
     std::vector<IbPoint> points;
     const double h = grid.h(0), volume = h * h * h;
@@ -78,15 +78,17 @@ double max_all(double v) {
 struct ChannelResult {
   double error = 0;  // max |u - exact| over the cells between the planes, over the peak
   IbStepResult last;
-  double force = 0, body = 0;  // the walls' x force on the fluid, the box's body force (dyn)
+  long pressure_iterations = 0;  // over the run
+  double force = 0, body = 0;    // the walls' x force on the fluid, the box's body force (dyn)
 };
 
 // From rest to t = 1 s (2.8 of the gap's viscous times: steady to e^-27) at dt 2e-3 s.
-ChannelResult run_channel(int ny) {
-  Channel ch(ny);
+ChannelResult run_channel(int ny, bool single_pass = false) {
+  Channel ch(ny, single_pass);
   ChannelResult r;
   for (int n = 0; n < 500; ++n) {
     r.last = ch.ib.step(2e-3);
+    r.pressure_iterations += r.last.pressure_iterations;
     if (!r.last.converged) ADD_FAILURE() << "step " << n << ": slip " << r.last.slip;
   }
   double worst = 0;
@@ -125,6 +127,20 @@ TEST(ImmersedBoundary, RigidPlanesMakePoiseuilleBetweenThemAtFirstOrder) {
     EXPECT_GE(order, 0.9);
   }
   EXPECT_LT(errors.back(), 0.06);  // 0.053: the walls act about 0.6 h inside the points
+}
+
+// The thesis's inner pass (one pressure iteration per forcing iteration, the last solve to the
+// tolerance) reaches the same steady state (1e-6 of the peak) at 20 cells, and the forcing loop
+// still converges every step.
+TEST(ImmersedBoundary, TheThesisSinglePassReachesTheSameSteadyState) {
+  const ChannelResult full = run_channel(20), single = run_channel(20, true);
+  EXPECT_NEAR(single.error, full.error, 1e-6);
+  EXPECT_LT(single.last.slip, 1e-3);
+  if (world_rank() == 0)
+    printf(
+        "IB channel, 20 cells: pressure iterations over the run %ld (converged) vs %ld "
+        "(single pass)\n",
+        full.pressure_iterations, single.pressure_iterations);
 }
 
 }  // namespace
