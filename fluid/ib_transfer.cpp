@@ -14,25 +14,30 @@ int delta_ghosts(DeltaKernel) {
   return 2;
 }
 
+Ownership ownership(const Grid& grid, const Decomposition& dec) {
+  std::vector<OwnedBox> boxes;
+  const auto& all = dec.all_patches();
+  for (std::size_t p = 0; p < all.size(); ++p)
+    boxes.push_back({all[p].lo, all[p].hi, dec.owner(p)});
+  return Ownership(grid.lower, grid.spacing(), grid.cells, std::move(boxes));
+}
+
 IbTransfer::IbTransfer(const Grid& grid, const Decomposition& dec, DeltaKernel kernel)
     : grid_(grid),
       dec_(dec),
       kernel_(kernel),
       exchange_{GhostExchange(dec, Centring::kFaceX, delta_ghosts(kernel)),
                 GhostExchange(dec, Centring::kFaceY, delta_ghosts(kernel)),
-                GhostExchange(dec, Centring::kFaceZ, delta_ghosts(kernel))} {}
+                GhostExchange(dec, Centring::kFaceZ, delta_ghosts(kernel))},
+      ownership_(ownership(grid, dec)) {
+  local_patch_.assign(dec.all_patches().size(), -1);
+  for (std::size_t p = 0, n = 0; p < local_patch_.size(); ++p)
+    if (dec.owner(p) == dec.rank()) local_patch_[p] = static_cast<int>(n++);
+}
 
 int IbTransfer::patch_of(const std::array<double, 3>& x) const {
-  std::array<int, 3> cell{};
-  for (int d = 0; d < 3; ++d) {
-    const double r = (x[d] - grid_.lower[d]) / grid_.h(d);
-    if (!(r >= 0 && r < grid_.cells[d])) return -1;
-    cell[d] = static_cast<int>(std::floor(r));
-  }
-  const auto& patches = dec_.patches();
-  for (std::size_t q = 0; q < patches.size(); ++q)
-    if (patches[q].contains(cell[0], cell[1], cell[2])) return static_cast<int>(q);
-  return -1;
+  const int b = ownership_.box_of(x);
+  return b < 0 ? -1 : local_patch_[b];
 }
 
 IbTransfer::Stencil IbTransfer::stencil(int c, const std::array<double, 3>& x) const {

@@ -20,6 +20,7 @@
 #include <span>
 #include <vector>
 
+#include "common/ownership.hpp"
 #include "fluid/cell_field.hpp"
 #include "fluid/decomposition.hpp"
 #include "fluid/delta_kernel.hpp"
@@ -36,11 +37,15 @@ struct IbPoint {
 /// The ghost layers a kernel needs on every field it reads or spreads into.
 int delta_ghosts(DeltaKernel kernel);
 
+/// The decomposition's patches as the ownership map every side uses (common/ownership.hpp).
+Ownership ownership(const Grid& grid, const Decomposition& dec);
+
 class IbTransfer {
  public:
   IbTransfer(const Grid& grid, const Decomposition& dec, DeltaKernel kernel);
 
-  /// The local patch whose cells hold x, or -1 (another rank's, or outside the grid).
+  /// The local patch whose cells hold x, or -1 (another rank's, outside the grid, or in a
+  /// removed block): by ownership(), the coupler's rule.
   int patch_of(const std::array<double, 3>& x) const;
   /// out[k] = I(u) at point k (each held by this rank). u's ghosts filled.
   void interpolate(const std::array<PatchField, 3>& u, std::span<const IbPoint> points,
@@ -67,6 +72,8 @@ class IbTransfer {
   const Decomposition& dec_;
   DeltaKernel kernel_;
   std::array<GhostExchange, 3> exchange_;
+  Ownership ownership_;
+  std::vector<int> local_patch_;  // by global patch: this rank's index of it, or -1
 };
 
 }  // namespace urosim::fluid
