@@ -103,24 +103,14 @@ IbStepResult ImmersedBoundary::step(double dt) {
         const double missing = velocity_[p][d] - (interpolated_[p][d] - c * gradient_[p][d]);
         slip = std::max(slip, std::abs(missing));
         update_[p][d] = missing / dt;
-        force_[p][d] += update_[p][d];
       }
     result.slip = max_all(slip, comm) / speed;
     result.iterations = k - 1;
-    if (result.slip <= options_.tolerance) {
-      result.converged = true;
-      // The last update was not applied: take it back from the force.
-      for (std::size_t p = 0; p < points_.size(); ++p)
-        for (int d = 0; d < 3; ++d)
-          force_[p][d] -= update_[p][d];
-      break;
-    }
-    if (k > options_.max_iterations) {
-      for (std::size_t p = 0; p < points_.size(); ++p)
-        for (int d = 0; d < 3; ++d)
-          force_[p][d] -= update_[p][d];
-      break;
-    }
+    result.converged = result.slip <= options_.tolerance;
+    if (result.converged || k > options_.max_iterations) break;
+    for (std::size_t p = 0; p < points_.size(); ++p)
+      for (int d = 0; d < 3; ++d)
+        force_[p][d] += update_[p][d];
     // u_bar += dt D(update) (Eq 2.56), then p from it (Eq 2.57).
     add_spread(update_);
     solve(false);
