@@ -13,9 +13,12 @@
 #include "fluid/ghost_exchange.hpp"
 #include "fluid/grid.hpp"
 #include "fluid/ib_transfer.hpp"
+#include "fluid_mpi/world.hpp"
 
 namespace urosim::fluid {
 namespace {
+
+using namespace testing_world;
 
 constexpr DeltaKernel kKernels[] = {DeltaKernel::kRoma3, DeltaKernel::kPeskin4,
                                     DeltaKernel::kPeskin4Cosine};
@@ -111,12 +114,6 @@ std::vector<std::array<double, 3>> forces(std::size_t n) {
   return out;
 }
 
-double sum_all(double v) {
-  double all = 0;
-  MPI_Allreduce(&v, &all, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
-  return all;
-}
-
 class IbTransferKernels
     : public ::testing::TestWithParam<std::tuple<DeltaKernel, std::array<bool, 3>>> {};
 
@@ -135,7 +132,7 @@ TEST_P(IbTransferKernels, SpreadIsTheAdjointOfInterpolationAndConservesTheTotal)
       mine.push_back(points[k]);
       my_forces.push_back(all_forces[k]);
     }
-  EXPECT_EQ(sum_all(static_cast<double>(mine.size())), static_cast<double>(points.size()));
+  EXPECT_EQ(world_sum(static_cast<double>(mine.size())), static_cast<double>(points.size()));
   std::vector<std::array<double, 3>> interpolated(mine.size());
   s.transfer.interpolate(s.u, mine, interpolated);
   s.transfer.spread(mine, my_forces, s.f);
@@ -156,12 +153,12 @@ TEST_P(IbTransferKernels, SpreadIsTheAdjointOfInterpolationAndConservesTheTotal)
         on_grid += s.u[c][q](i, j, k) * s.f[c][q](i, j, k) * dv;
         grid_total[c] += s.f[c][q](i, j, k) * dv;
       });
-  on_points = sum_all(on_points);
-  scale = sum_all(scale);
-  EXPECT_NEAR(sum_all(on_grid), on_points, 1e-13 * scale);
+  on_points = world_sum(on_points);
+  scale = world_sum(scale);
+  EXPECT_NEAR(world_sum(on_grid), on_points, 1e-13 * scale);
   for (int c = 0; c < 3; ++c) {
-    const double want = sum_all(point_total[c]);
-    EXPECT_NEAR(sum_all(grid_total[c]), want, 1e-13 * std::abs(want) + 1e-18) << c;
+    const double want = world_sum(point_total[c]);
+    EXPECT_NEAR(world_sum(grid_total[c]), want, 1e-13 * std::abs(want) + 1e-18) << c;
   }
 }
 

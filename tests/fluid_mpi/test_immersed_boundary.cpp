@@ -12,9 +12,12 @@
 #include "fluid/decomposition.hpp"
 #include "fluid/immersed_boundary.hpp"
 #include "fluid/navier_stokes.hpp"
+#include "fluid_mpi/world.hpp"
 
 namespace urosim::fluid {
 namespace {
+
+using namespace testing_world;
 
 struct Channel {
   static constexpr double kA = 0.2, kB = 0.8, kG = 1.0, kMu = 1.0;  // cm, cm, dyn/cm3, P
@@ -63,18 +66,6 @@ struct Channel {
   static double exact(double y) { return kG * (y - kA) * (kB - y) / (2 * kMu); }
 };
 
-int world_rank() {
-  int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r;
-}
-
-double max_all(double v) {
-  double all = 0;
-  MPI_Allreduce(&v, &all, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
-  return all;
-}
-
 struct ChannelResult {
   double error = 0;  // max |u - exact| over the cells between the planes, over the peak
   IbStepResult last;
@@ -99,7 +90,7 @@ ChannelResult run_channel(int ny, bool single_pass = false) {
       if (y > Channel::kA + 0.1 && y < Channel::kB - 0.1)
         worst = std::max(worst, std::abs(u[q](i, j, k) - Channel::exact(y)));
     });
-  r.error = max_all(worst) / Channel::exact(0.5);
+  r.error = world_max(worst) / Channel::exact(0.5);
   r.force = ch.ib.total_force()[0];
   r.body =
       Channel::kG * ch.grid.cells[0] * ch.grid.cells[1] * ch.grid.cells[2] * ch.grid.cell_volume();

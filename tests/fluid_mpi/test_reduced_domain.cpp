@@ -17,29 +17,14 @@
 #include "fluid/ghost_exchange.hpp"
 #include "fluid/grid.hpp"
 #include "fluid/linear_solver.hpp"
+#include "fluid_mpi/world.hpp"
 
 namespace urosim::fluid {
 namespace {
 
+using namespace testing_world;
+
 using Blocks = std::vector<std::array<int, 3>>;
-
-int nranks() {
-  int n = 0;
-  MPI_Comm_size(MPI_COMM_WORLD, &n);
-  return n;
-}
-
-double global_max(double v) {
-  double all = 0;
-  MPI_Allreduce(&v, &all, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
-  return all;
-}
-
-long global_sum(long v) {
-  long all = 0;
-  MPI_Allreduce(&v, &all, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
-  return all;
-}
 
 bool same_box(const Box& a, const Box& b) {
   return a.lo == b.lo && a.hi == b.hi;
@@ -252,12 +237,12 @@ TEST(ReducedDomain, RejectsBadBlocks) {
   EXPECT_TRUE(contains(e, "fluid.grid.blocks.size: 1 cells in z")) << e;
   e = input_error([&] { Decomposition(MPI_COMM_WORLD, cells, walls, block, Blocks{}); });
   EXPECT_TRUE(contains(e, "fluid.grid.blocks: no active block")) << e;
-  if (nranks() > 1) {
-    const Blocks few(all.begin(), all.begin() + (nranks() - 1));
+  if (world_size() > 1) {
+    const Blocks few(all.begin(), all.begin() + (world_size() - 1));
     e = input_error([&] { Decomposition(MPI_COMM_WORLD, cells, walls, block, few); });
-    EXPECT_TRUE(contains(e, "fluid.grid.blocks: " + std::to_string(nranks() - 1) +
-                                " active blocks cannot be shared by " + std::to_string(nranks()) +
-                                " ranks"))
+    EXPECT_TRUE(contains(e, "fluid.grid.blocks: " + std::to_string(world_size() - 1) +
+                                " active blocks cannot be shared by " +
+                                std::to_string(world_size()) + " ranks"))
         << e;
   }
 }
@@ -311,8 +296,8 @@ TEST(ReducedDomain, GhostExchangeFillsExactlyTheDomainsGhosts) {
         EXPECT_EQ(predicate_wrong, 0);
         EXPECT_EQ(filled_wrong, 0);
         EXPECT_EQ(kept_wrong, 0);
-        EXPECT_GT(global_sum(filled), 0);
-        EXPECT_GT(global_sum(kept), 0);
+        EXPECT_GT(world_sum(filled), 0);
+        EXPECT_GT(world_sum(kept), 0);
       }
   }
 }
@@ -379,7 +364,7 @@ Solved solve(const Decomposition& dec, SolverMethod method, const StencilProblem
   double err = 0;
   for_each_value(
       x, [&](int i, int j, int k, double v) { err = std::max(err, std::abs(v - u(i, j, k))); });
-  s.max_error = global_max(err);
+  s.max_error = world_max(err);
   s.x = gather(x, dec.cells());
   return s;
 }
