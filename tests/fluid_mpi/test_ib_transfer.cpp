@@ -239,5 +239,38 @@ TEST(IbTransfer, SameValuesOnAnyNumberOfRanks) {
   MPI_Comm_free(&one);
 }
 
+// A reduced domain keeps the blocks with x < 4 cells of an 8^3 grid: a point a cell from that
+// cut reaches removed cells with a 4-point kernel and is refused, naming it; one three cells in
+// is not (whole-box kernels near the cut are fine).
+TEST(IbTransfer, AKernelReachingARemovedBlockIsAnErrorNamingThePoint) {
+  std::vector<std::array<int, 3>> active;
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 2; ++i)
+      active.push_back({i, j, 0});
+  const Grid g{{8, 8, 8}, {0, 0, 0}, {1, 1, 1}, {false, false, false}};
+  const Decomposition dec(MPI_COMM_WORLD, g.cells, g.periodic, {2, 2, 8}, active);
+  const IbTransfer t(g, dec, DeltaKernel::kPeskin4);
+  std::array<PatchField, 3> u;
+  for (int c = 0; c < 3; ++c)
+    u[c] = PatchField(centred_boxes(dec, face_centring(c)), 2);
+  const IbPoint near{{0.3125, 0.4, 0.5}, 1e-3}, inside{{0.125, 0.4, 0.5}, 1e-3};
+  std::array<double, 3> out{};
+  EXPECT_EQ(t.patch_of({0.55, 0.4, 0.5}), -1);  // in a removed block: nobody's
+  if (t.patch_of(near.x) >= 0) {
+    try {
+      t.interpolate(u, std::span(&near, 1), std::span(&out, 1));
+      ADD_FAILURE() << "no error";
+    } catch (const RunError& e) {
+      EXPECT_NE(std::string(e.what()).find("(0.3125, 0.4, 0.5) cm reaches a removed block"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  if (t.patch_of(inside.x) >= 0) {
+    EXPECT_NO_THROW(t.interpolate(u, std::span(&inside, 1), std::span(&out, 1)));
+  }
+  EXPECT_EQ(world_sum(static_cast<double>(t.patch_of(near.x) >= 0)), 1.0);
+}
+
 }  // namespace
 }  // namespace urosim::fluid
