@@ -46,78 +46,71 @@ GhostExchange::GhostExchange(const Decomposition& dec, Centring centring, int gh
   }
 }
 
-void GhostExchange::fill(PatchField& field) const {
-  if (ghosts_ == 0) return;
+// The messages of one exchange: `out` pieces packed and sent to each peer, `in` pieces received
+// from each and stored (or added), while `local` does this rank's own copies. Both ends walk the
+// pieces in the plan's one global order, so the messages need no headers.
+template <typename Local>
+void GhostExchange::exchange(PatchField& field, const std::map<int, std::vector<Piece>>& out_pieces,
+                             const std::map<int, std::vector<Piece>>& in_pieces, int tag, bool add,
+                             Local&& local) const {
   std::vector<MPI_Request> requests;
   std::map<int, std::vector<double>> in, out;
-  for (const auto& [peer, pieces] : receives_) {
+  for (const auto& [peer, pieces] : in_pieces) {
     std::size_t n = 0;
     for (const Piece& p : pieces)
       n += static_cast<std::size_t>(p.box.num_cells());
     in[peer].resize(n);
     requests.emplace_back();
-    MPI_Irecv(in[peer].data(), static_cast<int>(n), MPI_DOUBLE, peer, 0, dec_.comm(),
+    MPI_Irecv(in[peer].data(), static_cast<int>(n), MPI_DOUBLE, peer, tag, dec_.comm(),
               &requests.back());
   }
-  for (const auto& [peer, pieces] : sends_) {
+  for (const auto& [peer, pieces] : out_pieces) {
     std::vector<double>& buf = out[peer];
     for (const Piece& p : pieces)
       pack_append(field[p.patch], p.box, buf);
     requests.emplace_back();
-    MPI_Isend(buf.data(), static_cast<int>(buf.size()), MPI_DOUBLE, peer, 0, dec_.comm(),
+    MPI_Isend(buf.data(), static_cast<int>(buf.size()), MPI_DOUBLE, peer, tag, dec_.comm(),
               &requests.back());
   }
-  for (const Copy& c : copies_) {
-    const CellField& from = field[c.from];
-    CellField& to = field[c.to];
-    for_each_cell(c.to_box, [&](int i, int j, int k) {
-      to(i, j, k) = from(i - c.shift[0], j - c.shift[1], k - c.shift[2]);
-    });
-  }
+  local();
   MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
-  for (const auto& [peer, pieces] : receives_) {
+  for (const auto& [peer, pieces] : in_pieces) {
     std::size_t at = 0;
-    for (const Piece& p : pieces)
-      at = unpack(field[p.patch], p.box, in.at(peer), at);
+    const std::vector<double>& buf = in.at(peer);
+    for (const Piece& p : pieces) {
+      if (add)
+        for_each_cell(p.box, [&](int i, int j, int k) { field[p.patch](i, j, k) += buf[at++]; });
+      else
+        at = unpack(field[p.patch], p.box, buf, at);
+    }
   }
+}
+
+void GhostExchange::fill(PatchField& field) const {
+  if (ghosts_ == 0) return;
+  exchange(field, sends_, receives_, 0, false, [&] {
+    for (const Copy& c : copies_) {
+      const CellField& from = field[c.from];
+      CellField& to = field[c.to];
+      for_each_cell(c.to_box, [&](int i, int j, int k) {
+        to(i, j, k) = from(i - c.shift[0], j - c.shift[1], k - c.shift[2]);
+      });
+    }
+  });
 }
 
 void GhostExchange::accumulate(PatchField& field) const {
   if (ghosts_ == 0) return;
   // fill() backwards: each ghost piece goes to the patch that owns its cells and is added there.
-  std::vector<MPI_Request> requests;
-  std::map<int, std::vector<double>> in, out;
-  for (const auto& [peer, pieces] : sends_) {
-    std::size_t n = 0;
-    for (const Piece& p : pieces)
-      n += static_cast<std::size_t>(p.box.num_cells());
-    in[peer].resize(n);
-    requests.emplace_back();
-    MPI_Irecv(in[peer].data(), static_cast<int>(n), MPI_DOUBLE, peer, 1, dec_.comm(),
-              &requests.back());
-  }
-  for (const auto& [peer, pieces] : receives_) {
-    std::vector<double>& buf = out[peer];
-    for (const Piece& p : pieces)
-      pack_append(field[p.patch], p.box, buf);
-    requests.emplace_back();
-    MPI_Isend(buf.data(), static_cast<int>(buf.size()), MPI_DOUBLE, peer, 1, dec_.comm(),
-              &requests.back());
-  }
-  for (const Copy& c : copies_) {
-    const CellField& ghost = field[c.to];
-    CellField& owner = field[c.from];
-    for_each_cell(c.to_box, [&](int i, int j, int k) {
-      owner(i - c.shift[0], j - c.shift[1], k - c.shift[2]) += ghost(i, j, k);
-    });
-  }
-  MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
-  for (const auto& [peer, pieces] : sends_) {
-    std::size_t at = 0;
-    const std::vector<double>& buf = in.at(peer);
-    for (const Piece& p : pieces)
-      for_each_cell(p.box, [&](int i, int j, int k) { field[p.patch](i, j, k) += buf[at++]; });
-  }
+  exchange(field, receives_, sends_, 1, true, [&] {
+    for (const Copy& c : copies_) {
+      const CellField& ghost = field[c.to];
+      CellField& owner = field[c.from];
+      for_each_cell(c.to_box, [&](int i, int j, int k) {
+        owner(i - c.shift[0], j - c.shift[1], k - c.shift[2]) += ghost(i, j, k);
+      });
+    }
+  });
   // The ghosts' share now lives with the owners.
   for (CellField& c : field)
     for (int d = 0; d < 3; ++d)

@@ -35,6 +35,10 @@ class GhostExchange {
     Box to_box;                ///< in the receiver's indices
     std::array<int, 3> shift;  ///< receiver index = sender index + shift
   };
+  template <typename Local>
+  void exchange(PatchField& field, const std::map<int, std::vector<Piece>>& out_pieces,
+                const std::map<int, std::vector<Piece>>& in_pieces, int tag, bool add,
+                Local&& local) const;
   const Decomposition& dec_;
   int ghosts_;
   std::map<int, std::vector<Piece>> sends_, receives_;  // by peer rank

@@ -50,8 +50,7 @@ void ImmersedBoundary::set_points(std::vector<IbPoint> points,
     // Other points: the last force is no guess for them.
     force_.assign(points_.size(), {0, 0, 0});
     for (auto& f : force_field_)
-      for (CellField& patch : f)
-        std::fill(patch.data().begin(), patch.data().end(), 0.0);
+      std::fill(f.storage().begin(), f.storage().end(), 0.0);
   }
   interpolated_.resize(points_.size());
   gradient_.resize(points_.size());
@@ -77,8 +76,7 @@ IbStepResult ImmersedBoundary::step(double dt) {
   // (a wall at rest in a steady flow: no iteration at all), and the corrections join it.
   const auto add_spread = [&](const std::vector<std::array<double, 3>>& values) {
     for (auto& f : spread_)
-      for (CellField& patch : f)
-        std::fill(patch.data().begin(), patch.data().end(), 0.0);
+      std::fill(f.storage().begin(), f.storage().end(), 0.0);
     transfer_.spread(points_, values, spread_);
     for (int d = 0; d < 3; ++d)
       for (std::size_t q = 0; q < u[d].size(); ++q)
