@@ -1,8 +1,11 @@
 #include "fluid/fluid_setup.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/error.hpp"
+#include "fluid/effects/registry.hpp"
+#include "fluid/ib_verification.hpp"
 #include "fluid/verification.hpp"
 
 namespace urosim::fluid {
@@ -84,6 +87,38 @@ std::array<double, 3> three(const std::vector<double>& v) {
   return {v[0], v[1], v[2]};
 }
 
+// fluid.immersed_boundary (the forcing loop's options) and fluid.effects (the walls it holds).
+void read_immersed_boundary(const Node& fluid, FluidSetup& s) {
+  const std::optional<Node> ib = fluid.optional_child("immersed_boundary");
+  const std::vector<Node> effects = fluid.list("effects");
+  if (!ib && effects.empty()) return;
+  UROSIM_CHECK(!effects.empty(), fluid.path_of("immersed_boundary"),
+               ": no wall to hold; name one under fluid.effects (rigid_wall, prescribed_wall)");
+  IbOptions o;
+  if (ib) {
+    o.kernel = delta_kernel(ib->choice("kernel", delta_kernel_names(), "peskin_4"));
+    o.tolerance = ib->quantity("tolerance", Dim::none, o.tolerance);
+    UROSIM_CHECK(o.tolerance > 0 && o.tolerance < 1, ib->path_of("tolerance"), ": ", o.tolerance,
+                 " must lie in (0, 1) (the slip at the points over the flow's speed)");
+    o.max_iterations = static_cast<int>(ib->integer("max_iterations", o.max_iterations));
+    UROSIM_CHECK(o.max_iterations >= 1, ib->path_of("max_iterations"), ": must be >= 1");
+    o.single_pass =
+        ib->choice("inner_solve", {"converged", "single_pass"}, "converged") == "single_pass";
+    s.retraction = ib->quantity("retraction", Dim::none, kDefaultRetraction);
+    UROSIM_CHECK(s.retraction >= 0 && s.retraction <= 1, ib->path_of("retraction"), ": ",
+                 s.retraction, " must lie in [0, 1] (a share of the smallest cell size)");
+    ib->done();
+  } else {
+    s.retraction = kDefaultRetraction;
+  }
+  s.ib = o;
+  const double h = std::min({s.grid.h(0), s.grid.h(1), s.grid.h(2)});
+  for (const Node& item : effects) {
+    const auto [name, node] = item.single_entry();
+    s.walls.push_back(make_wall_effect(name, node, s.grid, s.retraction * h));
+  }
+}
+
 }  // namespace
 
 FluidSetup read_fluid_setup(const Node& root, int ranks) {
@@ -155,6 +190,7 @@ FluidSetup read_fluid_setup(const Node& root, int ranks) {
     UROSIM_CHECK(s.step.viscous.max_iterations > 0, vs->path_of("max_iterations"), ": must be > 0");
     vs->done();
   }
+  read_immersed_boundary(fluid, s);
   if (auto init = fluid.optional_child("initial")) {
     if (init->has("velocity")) {
       s.initial.kind = InitialCondition::Kind::kUniform;
@@ -226,8 +262,11 @@ FluidSetup read_fluid_setup(const Node& root, int ranks) {
   const std::vector<std::string> named =
       root.has("diagnostics") ? root.texts("diagnostics") : std::vector<std::string>{};
   for (const std::string& name : named) {
-    UROSIM_CHECK(is_verification(name), "diagnostics: '", name,
-                 "' is not a fluid diagnostic; accepted: ", verification_names());
+    UROSIM_CHECK(is_verification(name) || is_ib_verification(name), "diagnostics: '", name,
+                 "' is not a fluid diagnostic; accepted: ", verification_names(), ", ",
+                 ib_verification_names());
+    UROSIM_CHECK(!is_ib_verification(name) || s.ib, "diagnostics: ", name,
+                 " needs a wall under fluid.effects");
     s.verifications.push_back(name);
   }
   return s;

@@ -10,6 +10,8 @@
 
 #include "common/scene.hpp"
 #include "fluid/boundary_conditions.hpp"
+#include "fluid/effects/wall.hpp"
+#include "fluid/immersed_boundary.hpp"
 #include "fluid/linear_solver.hpp"
 #include "fluid/navier_stokes.hpp"
 
@@ -51,6 +53,10 @@ struct FluidSetup {
   std::unique_ptr<BoundaryConditions> boundaries;
   StepOptions step;  ///< the pressure solver and the viscous scheme
   InitialCondition initial;
+  /// fluid.immersed_boundary, present when fluid.effects names a wall.
+  std::optional<IbOptions> ib;
+  double retraction = 0;    ///< the points' move into the wall, a share of the smallest h
+  std::vector<Wall> walls;  ///< fluid.effects: rigid_wall, prescribed_wall
 
   std::optional<double> dt;  ///< time.fluid_dt; nullopt: auto
   double safety = 0.5;       ///< time.fluid_safety: the share of the smallest limit auto takes

@@ -36,29 +36,72 @@ ImmersedBoundary::~ImmersedBoundary() {
   ns_.set_forcing(nullptr);
 }
 
-void ImmersedBoundary::set_points(std::vector<IbPoint> points,
+void ImmersedBoundary::set_points(std::vector<IbPoint> points, std::vector<long> ids,
                                   std::vector<std::array<double, 3>> velocity) {
-  UROSIM_CHECK(points.size() == velocity.size(), "immersed boundary: ", points.size(),
-               " points but ", velocity.size(), " velocities");
+  UROSIM_CHECK(points.size() == velocity.size() && points.size() == ids.size(),
+               "immersed boundary: ", points.size(), " points but ", ids.size(), " ids and ",
+               velocity.size(), " velocities");
   for (const IbPoint& p : points)
     if (transfer_.patch_of(p.x) < 0)
       throw std::logic_error(cat("ImmersedBoundary: the point at (", p.x[0], ", ", p.x[1], ", ",
                                  p.x[2], ") cm is not in this rank's cells"));
+  if (ids != ids_) {
+    // The last forces by id; both lists ascend when the caller keeps its order, else sort.
+    std::vector<std::size_t> order(ids_.size());
+    for (std::size_t k = 0; k < order.size(); ++k)
+      order[k] = k;
+    std::sort(order.begin(), order.end(), [&](auto a, auto b) { return ids_[a] < ids_[b]; });
+    std::vector<std::array<double, 3>> carried(ids.size(), {0, 0, 0});
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+      const auto it = std::lower_bound(order.begin(), order.end(), ids[k],
+                                       [&](std::size_t a, long id) { return ids_[a] < id; });
+      if (it != order.end() && ids_[*it] == ids[k]) carried[k] = force_[*it];
+    }
+    force_ = std::move(carried);
+    ids_ = std::move(ids);
+  }
   points_ = std::move(points);
   velocity_ = std::move(velocity);
-  if (force_.size() != points_.size()) {
-    // Other points: the last force is no guess for them.
-    force_.assign(points_.size(), {0, 0, 0});
-    for (auto& f : force_field_)
-      std::fill(f.storage().begin(), f.storage().end(), 0.0);
-  }
+  respread_ = true;
   interpolated_.resize(points_.size());
   gradient_.resize(points_.size());
   update_.resize(points_.size());
 }
 
+void ImmersedBoundary::set_velocities(std::vector<std::array<double, 3>> velocity) {
+  UROSIM_CHECK(velocity.size() == points_.size(), "immersed boundary: ", velocity.size(),
+               " velocities for ", points_.size(), " points");
+  velocity_ = std::move(velocity);
+}
+
+void ImmersedBoundary::set_body_forcing(const std::array<PatchField, 3>* f) {
+  body_ = f;
+  respread_ = true;
+}
+
 IbStepResult ImmersedBoundary::step(double dt) {
   const MPI_Comm comm = ns_.decomposition().comm();
+  if (respread_) {
+    for (int d = 0; d < 3; ++d) {
+      auto& f = force_field_[d];
+      if (body_)
+        for (std::size_t q = 0; q < f.size(); ++q)
+          for_each_cell(f[q].box(),
+                        [&](int i, int j, int l) { f[q](i, j, l) = (*body_)[d][q](i, j, l); });
+      else
+        std::fill(f.storage().begin(), f.storage().end(), 0.0);
+    }
+    // Spread into the ghosted scratch, then add its interior (force_field_ has no ghosts).
+    for (auto& f : spread_)
+      std::fill(f.storage().begin(), f.storage().end(), 0.0);
+    transfer_.spread(points_, force_, spread_);
+    for (int d = 0; d < 3; ++d)
+      for (std::size_t q = 0; q < spread_[d].size(); ++q)
+        for_each_cell(spread_[d][q].box(), [&](int i, int j, int l) {
+          force_field_[d][q](i, j, l) += spread_[d][q](i, j, l);
+        });
+    respread_ = false;
+  }
   ns_.predict(dt);
   ns_.apply_boundaries();  // u*'s ghosts, for the first interpolation
   auto& u = ns_.state().u;
@@ -95,16 +138,26 @@ IbStepResult ImmersedBoundary::step(double dt) {
     transfer_.interpolate(u, points_, interpolated_);
     transfer_.interpolate_gradient(ns_.correcting_pressure(), points_, gradient_);
     const double c = ns_.correction_factor();
-    double slip = 0;
+    double slip = 0, change = 0;
     for (std::size_t p = 0; p < points_.size(); ++p)
       for (int d = 0; d < 3; ++d) {
-        const double missing = velocity_[p][d] - (interpolated_[p][d] - c * gradient_[p][d]);
+        const double now = interpolated_[p][d] - c * gradient_[p][d];
+        const double missing = velocity_[p][d] - now;
         slip = std::max(slip, std::abs(missing));
+        // The change since the last iteration: its update's effect, the slip's own change.
+        if (k > 1) change = std::max(change, std::abs(missing - dt * update_[p][d]));
         update_[p][d] = missing / dt;
       }
-    result.slip = max_all(slip, comm) / speed;
+    const double both[2] = {slip, change};
+    double all[2];
+    MPI_Allreduce(both, all, 2, MPI_DOUBLE, MPI_MAX, comm);
+    result.slip = all[0] / speed;
+    result.change = all[1] / speed;
     result.iterations = k - 1;
-    result.converged = result.slip <= options_.tolerance;
+    // Converged when the points hold (slip) or the loop stops moving them (change): points
+    // closer than the kernel's resolution leave a slip the grid cannot remove.
+    result.converged =
+        result.slip <= options_.tolerance || (k > 1 && result.change <= options_.tolerance);
     if (result.converged || k > options_.max_iterations) break;
     for (std::size_t p = 0; p < points_.size(); ++p)
       for (int d = 0; d < 3; ++d)

@@ -5,7 +5,9 @@
 ///   f^k   = f^(k-1) + D(V - U^k) / dt                  (Eq 2.54, accumulated: multi-direct)
 ///   u_bar = u* + f^k dt                                (Eq 2.56)
 ///   p^k   from div u_bar                               (Eq 2.57)
-/// until max |V - U^k| falls below the tolerance times the flow's speed (or a cap), then
+/// until the slip max |V - U^k|, or the change the iteration makes to it, max |U^k - U^(k-1)|
+/// (points denser than the kernel resolves leave a slip no force removes), falls below the
+/// tolerance times the flow's speed (or a cap, reported), then
 /// correct with the last p (Eq 2.58). c is the step's correction factor (beta dt / rho, or dt /
 /// rho for the incremental pressure of the Crank-Nicolson step, whose loop iterates the
 /// increment); p^0 is the last step's, as the thesis starts, and f^0 the last step's force,
@@ -28,7 +30,7 @@ namespace urosim::fluid {
 
 struct IbOptions {
   DeltaKernel kernel = DeltaKernel::kPeskin4;
-  double tolerance = 1e-4;  ///< max |V - U| over the flow's speed at which the loop stops
+  double tolerance = 1e-4;  ///< slip or change over the flow's speed at which the loop stops
   int max_iterations = 50;  ///< the cap (reported when reached)
   /// The thesis's inner pressure: one solver iteration per forcing iteration "regardless of
   /// convergence"; the step's last solve still goes to the tolerance (div u stays at it).
@@ -37,7 +39,8 @@ struct IbOptions {
 
 struct IbStepResult {
   int iterations = 0;
-  double slip = 0;  ///< max |V - U| / speed when the loop stopped
+  double slip = 0;    ///< max |V - U| / speed when the loop stopped
+  double change = 0;  ///< max |U^k - U^(k-1)| / speed, the last iteration's change
   bool converged = false;
   SolveResult pressure;         ///< the last pressure solve
   int pressure_iterations = 0;  ///< summed over the loop's solves
@@ -51,15 +54,26 @@ class ImmersedBoundary {
   ImmersedBoundary(const ImmersedBoundary&) = delete;
   ImmersedBoundary& operator=(const ImmersedBoundary&) = delete;
 
-  /// The points this rank holds (transfer().patch_of(x) >= 0 for each) and their velocities
-  /// V^(n+1) for the next step.
-  void set_points(std::vector<IbPoint> points, std::vector<std::array<double, 3>> velocity);
+  /// The points this rank holds (transfer().patch_of(x) >= 0 for each), their stable ids and
+  /// their velocities V^(n+1) for the next step. A point keeps its last force (the predictor's
+  /// guess) by id while it stays on this rank; one that arrives from another starts from zero.
+  /// New positions re-spread the last forces there, so the forcing predict() takes is always
+  /// D of the points' forces (plus the body forcing): what the fluid feels is what they carry.
+  void set_points(std::vector<IbPoint> points, std::vector<long> ids,
+                  std::vector<std::array<double, 3>> velocity);
+  /// Velocities only (a wall at rest keeps its points).
+  void set_velocities(std::vector<std::array<double, 3>> velocity);
+  /// A fixed force per unit mass (cm/s2) on the faces, added to the wall's in every predict()
+  /// (a lumen-only pressure gradient); nullptr for none. Kept by pointer.
+  void set_body_forcing(const std::array<PatchField, 3>* f);
   /// One fluid step with the wall. Collective.
   IbStepResult step(double dt);
 
   /// Per point, the force per unit mass the wall put on the fluid in the last step (cm/s2): the
   /// point's share of the force on the fluid is density x volume x this.
   const std::vector<std::array<double, 3>>& point_forces() const { return force_; }
+  const std::vector<IbPoint>& points() const { return points_; }
+  const std::vector<std::array<double, 3>>& velocities() const { return velocity_; }
   /// The total force on the fluid (dyn), summed over all ranks. Collective.
   std::array<double, 3> total_force() const;
   const IbTransfer& transfer() const { return transfer_; }
@@ -69,9 +83,12 @@ class ImmersedBoundary {
   IbOptions options_;
   IbTransfer transfer_;
   std::vector<IbPoint> points_;
+  std::vector<long> ids_;
+  bool respread_ = true;  // force_field_ is out of date with the points or the body forcing
+  const std::array<PatchField, 3>* body_ = nullptr;
   std::vector<std::array<double, 3>> velocity_, force_, interpolated_, gradient_, update_;
   std::array<PatchField, 3> spread_;       // D of one iteration's update
-  std::array<PatchField, 3> force_field_;  // D(force_): the next predict()'s forcing
+  std::array<PatchField, 3> force_field_;  // D(force_) + body_: the next predict()'s forcing
 };
 
 }  // namespace urosim::fluid

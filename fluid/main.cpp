@@ -26,6 +26,8 @@
 #include "fluid/derived_fields.hpp"
 #include "fluid/fluid_setup.hpp"
 #include "fluid/grid_writer.hpp"
+#include "fluid/ib_verification.hpp"
+#include "fluid/immersed_walls.hpp"
 #include "fluid/verification.hpp"
 
 namespace fs = std::filesystem;
@@ -228,7 +230,8 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
                                                  s.blocks->size, s.blocks->active)
                : std::make_unique<Decomposition>(comm, s.grid.cells, s.grid.periodic, s.dims);
   const Decomposition& dec = *dec_ptr;
-  NavierStokes ns(s.grid, dec, *s.boundaries, s.properties, s.step);
+  NavierStokes ns(s.grid, dec, *s.boundaries, s.properties, s.step,
+                  s.ib ? delta_ghosts(s.ib->kernel) : 1);
   set_initial(ns, s.initial);
   if (s.restart) {
     std::map<std::string, double> scalars{{"time", 0}, {"step", 0}, {"dt_prev", 0}};
@@ -241,6 +244,19 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
       log_info("fluid: restarted from ", s.restart->string(), " at t = ", ns.state().time,
                " s, step ", ns.state().step);
   }
+  // The walls, when the scene names any: only then the points, the kernel's ghosts, the loop.
+  std::unique_ptr<ImmersedWalls> walls;
+  if (s.ib) walls = std::make_unique<ImmersedWalls>(ns, *s.ib, std::move(s.walls));
+  const double h_min = std::min({s.grid.h(0), s.grid.h(1), s.grid.h(2)});
+  // A wall may move at most one cell a step: the kernel then still overlaps its last place.
+  const double wall_limit = walls && walls->max_wall_speed() > 0
+                                ? h_min / walls->max_wall_speed()
+                                : std::numeric_limits<double>::infinity();
+  if (s.dt)
+    UROSIM_CHECK(*s.dt <= wall_limit, "time.fluid_dt: ", *s.dt, " s moves the wall ",
+                 *s.dt / wall_limit, " cells a step (its fastest point, ", walls->max_wall_speed(),
+                 " cm/s, h = ", h_min, " cm); the limit is one cell: use fluid_dt <= ", wall_limit,
+                 " s");
   const StepLimits limits0 = ns.limits();
   if (s.dt)
     UROSIM_CHECK(*s.dt <= limits0.smallest(), "time.fluid_dt: ", *s.dt,
@@ -315,7 +331,6 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
   next_series += series_every;
 
   // 4. March to time.end (or a steady state, or time.max_steps).
-  const double h_min = std::min({s.grid.h(0), s.grid.h(1), s.grid.h(2)});
   long iterations_total = 0, steps = 0, capped = 0;
   int iterations_max = 0;
   double residual_max = 0, div_scaled_max = 0, dt_min = std::numeric_limits<double>::infinity(),
@@ -362,6 +377,13 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
     // Nothing drives the flow: any step resolves it; take a hundredth of the run.
     return speed > 0 ? speed : s.safety * h_min * 100 / s.end_time;
   }();
+  IbStatistics ib_stats;
+  IbRunFigures figures;
+  // A periodic wall's flow is averaged over the run's last period, at the middle of its axis.
+  const double period = walls && walls->walls()[0].law() ? walls->walls()[0].law()->period() : 0.0;
+  const double mean_flow_at = walls ? 0.5 * (s.grid.lower[walls->walls()[0].along()] +
+                                             s.grid.upper[walls->walls()[0].along()])
+                                    : 0.0;
   Progress progress(s.end_time, "t");
   while (ns.state().time < s.end_time * (1 - 1e-12)) {
     if (s.max_steps > 0 && steps >= s.max_steps) break;
@@ -374,7 +396,7 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
                            lim.convective, " s (Courant 1) at step ", ns.state().step,
                            ", t = ", ns.state().time, " s; lower fluid_dt or use auto"));
     } else {
-      dt = s.safety * lim.smallest();
+      dt = s.safety * std::min(lim.smallest(), wall_limit);
       const double prev = ns.state().dt_prev;
       // From rest, driven by pressures or a body force: the first step resolves the speed they
       // could reach (the smaller of Bernoulli's and Poiseuille's across the narrowest width);
@@ -389,8 +411,20 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
     dt = std::min(dt, s.end_time - ns.state().time);
     save();
     const double t0 = wall_now();
-    ns.predict(dt);
-    last = ns.project();
+    if (walls) {
+      const IbStepResult r = walls->step(dt);
+      last = r.pressure;
+      ib_stats.add(r);
+      if (period > 0 && ns.state().time > s.end_time - period * (1 + 1e-9)) {
+        const double from = std::max(ns.state().time - dt, s.end_time - period);
+        figures.mean_lumen_flow +=
+            walls->lumen_flow_rate(0, mean_flow_at) * (ns.state().time - from);
+        figures.mean_window += ns.state().time - from;
+      }
+    } else {
+      ns.predict(dt);
+      last = ns.project();
+    }
     if (ns.crank_nicolson()) {
       viscous_iterations += ns.last_viscous_solve().iterations;
       viscous_residual_max =
@@ -458,8 +492,15 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
                       {"dt_prev", ns.state().dt_prev}});
 
   // 5. Results: the verification the scene names, the velocity, the solver, the cost.
+  if (walls) {
+    figures.slip = walls->max_slip();
+    ib_stats.report(*walls, s, summary);
+  }
   for (const auto& name : s.verifications)
-    verify(name, ns, s, summary);
+    if (is_ib_verification(name))
+      verify_ib(name, *walls, ns, s, figures, summary);
+    else
+      verify(name, ns, s, summary);
   summary.result("max_velocity", max_speed(ns));
   summary.result("kinetic_energy", kinetic_energy(ns));
   for (const auto& p : s.planes)

@@ -60,7 +60,10 @@ struct Channel {
           const IbPoint p{{(i + 0.25) * h, y, (k + 0.5) * h}, volume};
           if (ib.transfer().patch_of(p.x) >= 0) points.push_back(p);
         }
-    ib.set_points(points, std::vector<std::array<double, 3>>(points.size(), {0, 0, 0}));
+    std::vector<long> ids(points.size());
+    for (std::size_t k = 0; k < ids.size(); ++k)
+      ids[k] = static_cast<long>(k);
+    ib.set_points(points, ids, std::vector<std::array<double, 3>>(points.size(), {0, 0, 0}));
     ns.apply_boundaries();
   }
   static double exact(double y) { return kG * (y - kA) * (kB - y) / (2 * kMu); }

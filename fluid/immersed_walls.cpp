@@ -1,0 +1,158 @@
+#include "fluid/immersed_walls.hpp"
+
+#include <cmath>
+
+#include "common/error.hpp"
+
+namespace urosim::fluid {
+
+ImmersedWalls::ImmersedWalls(NavierStokes& ns, IbOptions options, std::vector<Wall> walls)
+    : ns_(ns), ib_(ns, options), walls_(std::move(walls)) {
+  long total = 0;
+  for (const Wall& w : walls_) {
+    offset_.push_back(total);
+    total += w.size();
+    moving_ = moving_ || w.moves();
+    for (double f : w.lumen_force())
+      lumen_forced_ = lumen_forced_ || f != 0;
+  }
+  if (lumen_forced_) {
+    for (int c = 0; c < 3; ++c)
+      lumen_force_[c] = PatchField(centred_boxes(ns.decomposition(), face_centring(c)), 0);
+    build_lumen_force(ns.state().time);
+    ib_.set_body_forcing(&lumen_force_);
+  }
+  place(ns.state().time);
+}
+
+void ImmersedWalls::place(double t) {
+  const Grid& g = ns_.grid();
+  const IbTransfer& transfer = ib_.transfer();
+  const double cube = std::cbrt(g.cell_volume());
+  std::vector<IbPoint> points;
+  std::vector<long> ids;
+  std::vector<std::array<double, 3>> velocity;
+  wall_of_.clear();
+  WallState s;
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    walls_[w].place(t, s);
+    for (std::size_t p = 0; p < s.x.size(); ++p) {
+      bool inside = true;
+      for (int d = 0; d < 3; ++d)
+        inside = inside && (g.periodic[d] || (s.x[p][d] >= g.lower[d] && s.x[p][d] <= g.upper[d]));
+      UROSIM_CHECK(inside, walls_[w].label(), ": point ", p, " at (", s.x[p][0], ", ", s.x[p][1],
+                   ", ", s.x[p][2], ") cm at t = ", t,
+                   " s lies outside the fluid box; the wall must fit in fluid.grid");
+      std::array<double, 3> x = s.x[p];
+      for (int d = 0; d < 3; ++d)
+        if (g.periodic[d]) {  // the wrapped position: the ownership rule wants it in the box
+          const double length = g.upper[d] - g.lower[d];
+          x[d] = g.lower[d] + std::fmod(std::fmod(x[d] - g.lower[d], length) + length, length);
+        }
+      if (transfer.patch_of(x) < 0) continue;
+      points.push_back({x, s.area[p] * cube});
+      ids.push_back(offset_[w] + static_cast<long>(p));
+      velocity.push_back(s.v[p]);
+      wall_of_.push_back(static_cast<int>(w));
+    }
+  }
+  // Every point somewhere: a point no rank holds sits in a removed block.
+  long mine = static_cast<long>(ids.size()), all = 0;
+  MPI_Allreduce(&mine, &all, 1, MPI_LONG, MPI_SUM, ns_.decomposition().comm());
+  UROSIM_CHECK(all == this->points(), "immersed walls: ", this->points() - all, " of ",
+               this->points(), " points at t = ", t,
+               " s lie in removed blocks of the reduced domain; keep the blocks the walls cross");
+  ib_.set_points(std::move(points), std::move(ids), std::move(velocity));
+}
+
+void ImmersedWalls::build_lumen_force(double t) {
+  const Grid& g = ns_.grid();
+  const double rho = ns_.properties().density;
+  for (int c = 0; c < 3; ++c) {
+    auto& f = lumen_force_[c];
+    for (std::size_t q = 0; q < f.size(); ++q)
+      for_each_cell(f[q].box(), [&](int i, int j, int k) {
+        std::array<double, 3> x{g.centre(0, i), g.centre(1, j), g.centre(2, k)};
+        x[c] = g.face(c, std::array<int, 3>{i, j, k}[c]);
+        double v = 0;
+        for (const Wall& w : walls_)
+          if (w.lumen_force()[c] != 0 && w.in_lumen(x, t)) v += w.lumen_force()[c] / rho;
+        f[q](i, j, k) = v;
+      });
+  }
+}
+
+IbStepResult ImmersedWalls::step(double dt) {
+  const double t = ns_.state().time;
+  if (moving_) {
+    if (lumen_forced_) {
+      build_lumen_force(t);
+      ib_.set_body_forcing(&lumen_force_);
+    }
+    place(t + dt);
+  }
+  return ib_.step(dt);
+}
+
+long ImmersedWalls::points() const {
+  long n = 0;
+  for (const Wall& w : walls_)
+    n += w.size();
+  return n;
+}
+
+double ImmersedWalls::max_wall_speed() const {
+  double v = 0;
+  for (const Wall& w : walls_)
+    v = std::max(v, w.max_speed());
+  return v;
+}
+
+std::array<double, 3> ImmersedWalls::force_on(int w) const {
+  std::array<double, 3> mine{}, all{};
+  const double rho = ns_.properties().density;
+  const auto& f = ib_.point_forces();
+  const auto& pts = ib_.points();
+  for (std::size_t p = 0; p < f.size(); ++p)
+    if (wall_of_[p] == w)
+      for (int d = 0; d < 3; ++d)
+        mine[d] -= rho * pts[p].volume * f[p][d];
+  MPI_Allreduce(mine.data(), all.data(), 3, MPI_DOUBLE, MPI_SUM, ns_.decomposition().comm());
+  return all;
+}
+
+double ImmersedWalls::lumen_flow_rate(int w, double at) const {
+  const Grid& g = ns_.grid();
+  const Wall& wall = walls_[w];
+  const int d = wall.along();
+  const int face = std::clamp(static_cast<int>(std::lround((at - g.lower[d]) / g.h(d))), 0,
+                              g.periodic[d] ? g.cells[d] - 1 : g.cells[d]);
+  const double area = g.cell_volume() / g.h(d), t = ns_.state().time;
+  double q = 0;
+  for_each_value(ns_.state().u[d], [&](int i, int j, int k, double v) {
+    const std::array<int, 3> idx{i, j, k};
+    if (idx[d] != face) return;
+    std::array<double, 3> x{g.centre(0, i), g.centre(1, j), g.centre(2, k)};
+    x[d] = g.face(d, idx[d]);
+    if (wall.in_lumen(x, t)) q += v * area;
+  });
+  double all = 0;
+  MPI_Allreduce(&q, &all, 1, MPI_DOUBLE, MPI_SUM, ns_.decomposition().comm());
+  return all;
+}
+
+double ImmersedWalls::max_slip() {
+  ns_.apply_boundaries();
+  const auto& pts = ib_.points();
+  std::vector<std::array<double, 3>> u(pts.size());
+  ib_.transfer().interpolate(ns_.state().u, pts, u);
+  double m = 0;
+  for (std::size_t p = 0; p < pts.size(); ++p)
+    for (int d = 0; d < 3; ++d)
+      m = std::max(m, std::abs(u[p][d] - ib_.velocities()[p][d]));
+  double all = 0;
+  MPI_Allreduce(&m, &all, 1, MPI_DOUBLE, MPI_MAX, ns_.decomposition().comm());
+  return all;
+}
+
+}  // namespace urosim::fluid

@@ -1,0 +1,56 @@
+#pragma once
+/// The fluid's walls without a solid: the rigid and prescribed walls a scene names
+/// (fluid/effects/), placed at each new time and handed, rank by rank, to the forcing loop
+/// (immersed_boundary.hpp). Every rank places every point of a kinematic wall (a few flops a
+/// point) and keeps the ones the ownership rule gives it, so points move between ranks as the
+/// wall moves with no message; a point that changes rank starts its new owner's predictor from
+/// zero force. A lumen force (a pressure gradient on the lumen only) is a face field rebuilt
+/// from the walls' lumens each step they move.
+#include <array>
+#include <vector>
+
+#include "fluid/effects/wall.hpp"
+#include "fluid/immersed_boundary.hpp"
+
+namespace urosim::fluid {
+
+class ImmersedWalls {
+ public:
+  /// The fields of ns need delta_ghosts(options.kernel) ghost layers. Places the walls at the
+  /// current time.
+  /// @throws InputError when a point lies outside the fluid's cells (outside the box, or in a
+  ///   removed block), naming the wall and the point.
+  ImmersedWalls(NavierStokes& ns, IbOptions options, std::vector<Wall> walls);
+
+  /// One fluid step to t + dt with the walls where they are at t + dt and moving at their
+  /// velocity then (V^(n+1) of Eq 2.50). Collective.
+  IbStepResult step(double dt);
+
+  const std::vector<Wall>& walls() const { return walls_; }
+  long points() const;            ///< over all walls
+  double max_wall_speed() const;  ///< cm/s over the run
+  const ImmersedBoundary& forcing() const { return ib_; }
+
+  /// The force of the fluid on wall w (dyn): minus the force its points put on the fluid in the
+  /// last step. Collective.
+  std::array<double, 3> force_on(int w) const;
+  /// The flow rate (cm3/s) through the face plane normal to wall w's axis nearest `at`, over
+  /// the faces inside its lumen only at the current time. Collective.
+  double lumen_flow_rate(int w, double at) const;
+  /// max |I(u) - V| over the points (cm/s) in the current field: how well the wall holds.
+  /// Fills u's ghosts. Collective.
+  double max_slip();
+
+ private:
+  void place(double t);
+  void build_lumen_force(double t);
+  NavierStokes& ns_;
+  ImmersedBoundary ib_;
+  std::vector<Wall> walls_;
+  std::vector<long> offset_;  // the first global id of each wall
+  std::vector<int> wall_of_;  // per point this rank holds
+  bool moving_ = false, lumen_forced_ = false;
+  std::array<PatchField, 3> lumen_force_;  // cm/s2; allocated only when a wall has one
+};
+
+}  // namespace urosim::fluid

@@ -1,0 +1,79 @@
+// The immersed boundary's verification scenes (issue 5's tests 1-3), run by the fluid
+// executable as a user would, against the exact or published values their diagnostics compute
+// from the scene's own parameters (fluid/ib_verification.hpp). Every scene keeps the global
+// retraction (fluid/effects/wall.hpp): no per-case offsets.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "common/error.hpp"
+#include "integration/fluid_run.hpp"
+
+namespace urosim::testing {
+namespace {
+
+// A rigid pipe or duct scene at n cells across the diameter (side): cubic cells h = 1 / n cm,
+// the box 5 cells beyond the wall each side and 4 cells long (periodic).
+FluidRun run_across(const std::string& scene, int n, const std::string& name) {
+  const int m = n + 10;
+  const double half = 0.5 * m / n;
+  return run_fluid(scene,
+                   {cat("fluid.grid.cells=[", m, ", ", m, ", 4]"),
+                    cat("fluid.grid.lower=[", -half, " cm, ", -half, " cm, 0]"),
+                    cat("fluid.grid.upper=[", half, " cm, ", half, " cm, ", 4.0 / n, " cm]")},
+                   cat(name, "_", n));
+}
+
+// Test 1: the flow rate of the lumen against its exact value at 16 and 32 cells across: within
+// 8% at 32 (measured 0.13% for the pipe, 0.10% for the duct), falling at order >= 1 (measured
+// 3.2 for the pipe: the retraction cancels the first-order wall shift, 0.40 h with none, and
+// leaves the second-order rest), and the points' velocity after the step below 1e-3 of the mean
+// (measured 9.4e-4 and 7.1e-4: the floor that points denser than the kernel resolves leave).
+void check_lumen_flow(const std::string& scene, const std::string& name) {
+  const FluidRun coarse = run_across(scene, 16, name), fine = run_across(scene, 32, name);
+  ASSERT_EQ(coarse.status, 0) << coarse.log;
+  ASSERT_EQ(fine.status, 0) << fine.log;
+  const double e16 = coarse.result("flow_rate_relative_error");
+  const double e32 = fine.result("flow_rate_relative_error");
+  const double order = std::log2(e16 / e32);
+  std::printf("%s: flow-rate error %.4g at 16 cells, %.4g at 32, order %.2f\n", name.c_str(), e16,
+              e32, order);
+  EXPECT_LT(e32, 0.08);
+  EXPECT_GE(order, 1.0);
+  EXPECT_LT(fine.result("wall_slip"), 1e-3);
+  EXPECT_EQ(fine.summary["immersed_boundary"]["steps_at_cap"].as<long>(), 0);
+}
+
+TEST(IbVerification, RigidPipeFlowRateMatchesHagenPoiseuille) {
+  check_lumen_flow("configs/ib_pipe_poiseuille.yaml", "ib_pipe");
+}
+
+TEST(IbVerification, RigidDuctFlowRateMatchesTheSeries) {
+  check_lumen_flow("configs/ib_duct.yaml", "ib_duct");
+}
+
+// Test 1, long: within 3% at 64 cells across (measured 0.019% for the pipe), the order from 32.
+void check_lumen_flow_fine(const std::string& scene, const std::string& name) {
+  const FluidRun mid = run_across(scene, 32, name), fine = run_across(scene, 64, name);
+  ASSERT_EQ(mid.status, 0) << mid.log;
+  ASSERT_EQ(fine.status, 0) << fine.log;
+  const double e32 = mid.result("flow_rate_relative_error");
+  const double e64 = fine.result("flow_rate_relative_error");
+  std::printf("%s: flow-rate error %.4g at 32 cells, %.4g at 64, order %.2f\n", name.c_str(), e32,
+              e64, std::log2(e32 / e64));
+  EXPECT_LT(e64, 0.03);
+  EXPECT_GE(std::log2(e32 / e64), 1.0);
+  EXPECT_LT(fine.result("wall_slip"), 1e-3);
+}
+
+TEST(LongIbVerification, RigidPipeAt64Cells) {
+  check_lumen_flow_fine("configs/ib_pipe_poiseuille.yaml", "ib_pipe");
+}
+
+TEST(LongIbVerification, RigidDuctAt64Cells) {
+  check_lumen_flow_fine("configs/ib_duct.yaml", "ib_duct");
+}
+
+}  // namespace
+}  // namespace urosim::testing
