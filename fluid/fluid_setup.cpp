@@ -95,6 +95,7 @@ void read_immersed_boundary(const Node& fluid, FluidSetup& s) {
   UROSIM_CHECK(!effects.empty(), fluid.path_of("immersed_boundary"),
                ": no wall to hold; name one under fluid.effects (rigid_wall, prescribed_wall)");
   IbOptions o;
+  std::string method = "auto";
   if (ib) {
     o.kernel = delta_kernel(ib->choice("kernel", delta_kernel_names(), "peskin_4"));
     o.tolerance = ib->quantity("tolerance", Dim::none, o.tolerance);
@@ -102,8 +103,12 @@ void read_immersed_boundary(const Node& fluid, FluidSetup& s) {
                  " must lie in (0, 1) (the slip at the points over the flow's speed)");
     o.max_iterations = static_cast<int>(ib->integer("max_iterations", o.max_iterations));
     UROSIM_CHECK(o.max_iterations >= 1, ib->path_of("max_iterations"), ": must be >= 1");
+    method = ib->choice("method", {"auto", "multi_direct", "conjugate_gradient"}, "auto");
     o.single_pass =
         ib->choice("inner_solve", {"converged", "single_pass"}, "converged") == "single_pass";
+    UROSIM_CHECK(!o.single_pass || method != "conjugate_gradient", ib->path_of("inner_solve"),
+                 ": single_pass is the multi_direct loop's variant; conjugate_gradient needs ",
+                 "every inner solve converged (its operator must be linear)");
     s.retraction = ib->quantity("retraction", Dim::none, kDefaultRetraction);
     UROSIM_CHECK(s.retraction >= 0 && s.retraction <= 1, ib->path_of("retraction"), ": ",
                  s.retraction, " must lie in [0, 1] (a share of the smallest cell size)");
@@ -111,12 +116,18 @@ void read_immersed_boundary(const Node& fluid, FluidSetup& s) {
   } else {
     s.retraction = kDefaultRetraction;
   }
-  s.ib = o;
   const double h = std::min({s.grid.h(0), s.grid.h(1), s.grid.h(2)});
   for (const Node& item : effects) {
     const auto [name, node] = item.single_entry();
     s.walls.push_back(make_wall_effect(name, node, s.grid, s.retraction * h));
   }
+  bool moving = false;
+  for (const Wall& w : s.walls)
+    moving = moving || w.moves();
+  o.method = method == "auto" ? (moving && !o.single_pass ? IbMethod::kConjugateGradient
+                                                          : IbMethod::kMultiDirect)
+                              : ib_method(method);
+  s.ib = o;
 }
 
 }  // namespace

@@ -154,7 +154,8 @@ void IbStatistics::add(const IbStepResult& r) {
   ++steps_;
   iterations_ += r.iterations;
   iterations_max_ = std::max(iterations_max_, r.iterations);
-  capped_ += r.converged ? 0 : 1;
+  capped_ += r.converged || r.stalled ? 0 : 1;
+  stalled_ += r.stalled ? 1 : 0;
   pressure_iterations_ += r.pressure_iterations;
   slip_max_ = std::max(slip_max_, r.slip);
 }
@@ -162,6 +163,9 @@ void IbStatistics::add(const IbStepResult& r) {
 void IbStatistics::report(const ImmersedWalls& walls, const FluidSetup& s, Summary& summary) const {
   summary.set("resolution", "ib_points", walls.points());
   const std::string section = "immersed_boundary";
+  summary.set(section, "method",
+              std::string(s.ib->method == IbMethod::kConjugateGradient ? "conjugate_gradient"
+                                                                       : "multi_direct"));
   summary.set(section, "kernel", delta_kernel_names()[static_cast<int>(s.ib->kernel)]);
   summary.set(section, "retraction", s.retraction);
   summary.set(section, "inner_solve", std::string(s.ib->single_pass ? "single_pass" : "converged"));
@@ -170,6 +174,8 @@ void IbStatistics::report(const ImmersedWalls& walls, const FluidSetup& s, Summa
   summary.set(section, "iterations_max", static_cast<long>(iterations_max_));
   // Steps whose loop stopped at max_iterations with the slip above the tolerance.
   summary.set(section, "steps_at_cap", capped_);
+  // Conjugate gradient: steps that ended at the slip floor, above the tolerance.
+  summary.set(section, "steps_stalled", stalled_);
   summary.set(section, "slip_max", slip_max_);
   summary.set(section, "pressure_iterations_per_step",
               steps_ > 0 ? double(pressure_iterations_) / steps_ : 0.0);

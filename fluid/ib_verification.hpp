@@ -40,7 +40,7 @@ class IbStatistics {
   void report(const ImmersedWalls& walls, const FluidSetup& setup, Summary& summary) const;
 
  private:
-  long steps_ = 0, iterations_ = 0, capped_ = 0, pressure_iterations_ = 0;
+  long steps_ = 0, iterations_ = 0, capped_ = 0, stalled_ = 0, pressure_iterations_ = 0;
   int iterations_max_ = 0;
   double slip_max_ = 0;
 };

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/error.hpp"
+#include "fluid/point_pcg.hpp"
 
 namespace urosim::fluid {
 
@@ -16,6 +17,13 @@ double max_all(double v, MPI_Comm comm) {
 }
 
 }  // namespace
+
+IbMethod ib_method(const std::string& name) {
+  if (name == "multi_direct") return IbMethod::kMultiDirect;
+  if (name == "conjugate_gradient") return IbMethod::kConjugateGradient;
+  throw InputError(
+      cat("immersed boundary method '", name, "': accepted: multi_direct, conjugate_gradient"));
+}
 
 ImmersedBoundary::ImmersedBoundary(NavierStokes& ns, IbOptions options)
     : ns_(ns), options_(options), transfer_(ns.grid(), ns.decomposition(), options.kernel) {
@@ -133,6 +141,11 @@ IbStepResult ImmersedBoundary::step(double dt) {
     result.pressure_iterations += result.pressure.iterations;
     solved = true;
   };
+  if (options_.method == IbMethod::kConjugateGradient) {
+    krylov_step(speed, add_spread, result);
+    ns_.correct();  // Eq 2.58
+    return result;
+  }
   for (int k = 1;; ++k) {
     // The velocity at the points once the last pressure corrects u_bar.
     transfer_.interpolate(u, points_, interpolated_);
@@ -169,6 +182,75 @@ IbStepResult ImmersedBoundary::step(double dt) {
   if (!solved || options_.single_pass) solve(true);
   ns_.correct();  // Eq 2.58
   return result;
+}
+
+template <typename AddSpread>
+void ImmersedBoundary::krylov_step(double speed, const AddSpread& add_spread,
+                                   IbStepResult& result) {
+  // The force update x that leaves the corrected velocity at the points equal to V:
+  //   I(P(u* + dt D x)) = V,  i.e.  A x = V - I(P u*),  A x = I(P(dt D x)),
+  // P the projection (linear: its pressure has no boundary source beyond what u* brings, so A x
+  // is the difference of two projected fields). A is symmetric and semi-definite in the points'
+  // W-weighted inner product, and hypre's CG solves it; each product spreads, solves the
+  // pressure to its tolerance and interpolates, as one multi-direct iteration does.
+  const double c = ns_.correction_factor();
+  auto& u = ns_.state().u;
+  const std::size_t n = points_.size();
+  const auto corrected = [&](std::vector<double>& out) {
+    result.pressure = ns_.solve_pressure();
+    result.pressure_iterations += result.pressure.iterations;
+    transfer_.interpolate(u, points_, interpolated_);
+    transfer_.interpolate_gradient(ns_.correcting_pressure(), points_, gradient_);
+    out.resize(3 * n);
+    for (std::size_t p = 0; p < n; ++p)
+      for (int d = 0; d < 3; ++d)
+        out[3 * p + d] = interpolated_[p][d] - c * gradient_[p][d];
+  };
+  std::vector<double> base, b(3 * n), x(3 * n, 0.0), applied(3 * n, 0.0), now;
+  corrected(base);
+  for (std::size_t p = 0; p < n; ++p)
+    for (int d = 0; d < 3; ++d)
+      b[3 * p + d] = velocity_[p][d] - base[3 * p + d];
+  // Moves u from u* + dt D(applied) to u* + dt D(to).
+  const auto move_to = [&](const std::vector<double>& to) {
+    for (std::size_t p = 0; p < n; ++p)
+      for (int d = 0; d < 3; ++d)
+        update_[p][d] = to[3 * p + d] - applied[3 * p + d];
+    add_spread(update_);
+    applied = to;
+  };
+  const PointPcg::Apply apply = [&](const std::vector<double>& v, std::vector<double>& out) {
+    move_to(v);
+    corrected(now);
+    for (std::size_t i = 0; i < out.size(); ++i)
+      out[i] = now[i] - base[i];
+  };
+  std::vector<double> weights(n);
+  double total_weight = 0;
+  for (std::size_t p = 0; p < n; ++p)
+    total_weight += weights[p] = points_[p].volume;
+  PointPcg pcg(ns_.decomposition().comm(), std::move(weights));
+  double all_weight = 0;
+  MPI_Allreduce(&total_weight, &all_weight, 1, MPI_DOUBLE, MPI_SUM, ns_.decomposition().comm());
+  // The tolerance on the W-weighted RMS slip over the speed.
+  const double tolerance = options_.tolerance * speed * std::sqrt(all_weight);
+  const PointPcgResult r = pcg.solve(apply, b, x, tolerance, options_.max_iterations);
+  result.iterations = r.iterations;
+  result.change = r.residual / (speed * std::sqrt(all_weight));
+  // The step's force and field at the solution, and the pressure for it.
+  if (applied != x || r.iterations == 0) {
+    move_to(x);
+    corrected(now);
+  }
+  double slip = 0;
+  for (std::size_t p = 0; p < n; ++p)
+    for (int d = 0; d < 3; ++d) {
+      force_[p][d] += x[3 * p + d];
+      slip = std::max(slip, std::abs(velocity_[p][d] - now[3 * p + d]));
+    }
+  result.slip = max_all(slip, ns_.decomposition().comm()) / speed;
+  result.converged = result.change <= options_.tolerance;
+  result.stalled = !result.converged && r.iterations < options_.max_iterations;
 }
 
 std::array<double, 3> ImmersedBoundary::total_force() const {

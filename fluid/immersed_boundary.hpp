@@ -28,6 +28,17 @@
 
 namespace urosim::fluid {
 
+/// How the step finds its force: the thesis's fixed-point loop (multi-direct forcing), or hypre's
+/// conjugate gradient on the same equations (each iteration the same spread, pressure solve and
+/// interpolation), which a moving wall needs: the loop removes the slip normal to a wall that
+/// pushes the fluid by about 1% an iteration (the force must build the pressure jump across it).
+enum class IbMethod { kMultiDirect, kConjugateGradient };
+
+/// The scene's names: multi_direct, conjugate_gradient; "auto" (the default) takes the
+/// conjugate gradient when a wall moves and the loop, cheaper and tighter at the points, when
+/// all are at rest (fluid_setup.cpp).
+IbMethod ib_method(const std::string& name);
+
 struct IbOptions {
   DeltaKernel kernel = DeltaKernel::kPeskin4;
   double tolerance = 1e-4;  ///< slip or change over the flow's speed at which the loop stops
@@ -35,6 +46,7 @@ struct IbOptions {
   /// The thesis's inner pressure: one solver iteration per forcing iteration "regardless of
   /// convergence"; the step's last solve still goes to the tolerance (div u stays at it).
   bool single_pass = false;
+  IbMethod method = IbMethod::kMultiDirect;
 };
 
 struct IbStepResult {
@@ -42,6 +54,9 @@ struct IbStepResult {
   double slip = 0;    ///< max |V - U| / speed when the loop stopped
   double change = 0;  ///< max |U^k - U^(k-1)| / speed, the last iteration's change
   bool converged = false;
+  /// Conjugate gradient: stopped short of the tolerance where the residual stopped falling (the
+  /// slip floor of points denser than the kernel resolves), before the cap.
+  bool stalled = false;
   SolveResult pressure;         ///< the last pressure solve
   int pressure_iterations = 0;  ///< summed over the loop's solves
 };
@@ -79,6 +94,8 @@ class ImmersedBoundary {
   const IbTransfer& transfer() const { return transfer_; }
 
  private:
+  template <typename AddSpread>
+  void krylov_step(double speed, const AddSpread& add_spread, IbStepResult& result);
   NavierStokes& ns_;
   IbOptions options_;
   IbTransfer transfer_;

@@ -75,5 +75,37 @@ TEST(LongIbVerification, RigidDuctAt64Cells) {
   check_lumen_flow_fine("configs/ib_duct.yaml", "ib_duct");
 }
 
+// Test 2: Schäfer & Turek 2D-1 (Re 20) at D/h = 16: the drag coefficient within 6% of 5.5795
+// (measured 5.596, 0.29%); the front-back pressure difference and the lift are printed (0.1155
+// against 0.1175, and 0.0143 against 0.0106: the lift, a hundredth of the drag, is the
+// asymmetry of a staircase cylinder at 16 cells).
+TEST(IbVerification, SchaferTurekDragAtSixteenCellsAcross) {
+  const FluidRun r = run_fluid("configs/ib_cylinder_turek.yaml", {}, "ib_turek_16");
+  ASSERT_EQ(r.status, 0) << r.log;
+  std::printf("Schafer-Turek D/h 16: c_D %.4f (error %.3g), dp %.4f (error %.3g), c_L %.4f\n",
+              r.result("drag_coefficient"), r.result("drag_coefficient_relative_error"),
+              r.result("pressure_difference"), r.result("pressure_difference_relative_error"),
+              r.result("lift_coefficient"));
+  EXPECT_NEAR(r.result("reynolds_number"), 20, 0.01);
+  EXPECT_LT(r.result("drag_coefficient_relative_error"), 0.06);
+  // The loop converges in every step but the impulsive start's first few (4 of 640 measured).
+  EXPECT_LE(r.summary["immersed_boundary"]["steps_at_cap"].as<long>(), 10);
+}
+
+// Test 2, long: D/h = 32: the drag within 3%, the pressure difference within 5% of 0.1175.
+TEST(LongIbVerification, SchaferTurekAtThirtyTwoCellsAcross) {
+  const FluidRun r = run_fluid(
+      "configs/ib_cylinder_turek.yaml",
+      {"fluid.grid.cells=[704, 132, 2]", "fluid.grid.upper=[2.2 cm, 0.41 cm, 0.00625 cm]"},
+      "ib_turek_32");
+  ASSERT_EQ(r.status, 0) << r.log;
+  std::printf("Schafer-Turek D/h 32: c_D %.4f (error %.3g), dp %.4f (error %.3g), c_L %.4f\n",
+              r.result("drag_coefficient"), r.result("drag_coefficient_relative_error"),
+              r.result("pressure_difference"), r.result("pressure_difference_relative_error"),
+              r.result("lift_coefficient"));
+  EXPECT_LT(r.result("drag_coefficient_relative_error"), 0.03);
+  EXPECT_LT(r.result("pressure_difference_relative_error"), 0.05);
+}
+
 }  // namespace
 }  // namespace urosim::testing
