@@ -107,5 +107,34 @@ TEST(LongIbVerification, SchaferTurekAtThirtyTwoCellsAcross) {
   EXPECT_LT(r.result("pressure_difference_relative_error"), 0.05);
 }
 
+// Test 3: kinematic peristalsis in the plane channel (lambda / a = 20, Re 0.1, 6 cells across a,
+// 100 steps a period): the free-pumping mean flow over 2 a c within 10% of 3 phi^2 / (2 + phi^2)
+// (measured -7.9%, -5.8%, -2.0% for phi 0.2, 0.4, 0.6; at 12 cells across a and 200 steps a
+// period phi 0.4 is -1.6%: the error is the moving wall's, first order in the step).
+void check_free_pumping(double phi, const std::string& dt) {
+  const FluidRun r = run_fluid(
+      "configs/peristaltic_channel.yaml",
+      {cat("fluid.effects.0.prescribed_wall.amplitude_ratio=", phi), "time.fluid_dt=" + dt},
+      cat("peristaltic_channel_", phi));
+  ASSERT_EQ(r.status, 0) << r.log;
+  std::printf("peristaltic channel phi %.1f: mean flow %.4f, theory %.4f (error %.3g)\n", phi,
+              r.result("mean_flow_normalised"), r.result("mean_flow_theory"),
+              r.result("mean_flow_relative_error"));
+  EXPECT_NEAR(r.result("mean_flow_theory"), 3 * phi * phi / (2 + phi * phi), 1e-12);
+  EXPECT_LT(r.result("mean_flow_relative_error"), 0.10);
+  EXPECT_EQ(r.summary["immersed_boundary"]["steps_at_cap"].as<long>(), 0);
+}
+
+TEST(IbVerification, PeristalticChannelFreePumpingPhi02) {
+  check_free_pumping(0.2, "20 ms");
+}
+TEST(IbVerification, PeristalticChannelFreePumpingPhi04) {
+  check_free_pumping(0.4, "20 ms");
+}
+// The throat's flow is faster at phi 0.6: 12.5 ms keeps the Courant number below 1.
+TEST(IbVerification, PeristalticChannelFreePumpingPhi06) {
+  check_free_pumping(0.6, "12.5 ms");
+}
+
 }  // namespace
 }  // namespace urosim::testing
