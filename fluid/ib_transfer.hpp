@@ -59,6 +59,8 @@ class IbTransfer {
               std::array<PatchField, 3>& f) const;
 
   DeltaKernel kernel() const { return kernel_; }
+  /// The rule that gives each position its rank (common/ownership.hpp).
+  const Ownership& owners() const { return ownership_; }
 
  private:
   struct Stencil {

@@ -45,7 +45,8 @@ ImmersedBoundary::~ImmersedBoundary() {
 }
 
 void ImmersedBoundary::set_points(std::vector<IbPoint> points, std::vector<long> ids,
-                                  std::vector<std::array<double, 3>> velocity) {
+                                  std::vector<std::array<double, 3>> velocity,
+                                  std::vector<std::array<double, 3>> forces) {
   UROSIM_CHECK(points.size() == velocity.size() && points.size() == ids.size(),
                "immersed boundary: ", points.size(), " points but ", ids.size(), " ids and ",
                velocity.size(), " velocities");
@@ -53,7 +54,12 @@ void ImmersedBoundary::set_points(std::vector<IbPoint> points, std::vector<long>
     if (transfer_.patch_of(p.x) < 0)
       throw std::logic_error(cat("ImmersedBoundary: the point at (", p.x[0], ", ", p.x[1], ", ",
                                  p.x[2], ") cm is not in this rank's cells"));
-  if (ids != ids_) {
+  if (!forces.empty()) {
+    UROSIM_CHECK(forces.size() == ids.size(), "immersed boundary: ", forces.size(), " forces for ",
+                 ids.size(), " points");
+    force_ = std::move(forces);
+    ids_ = std::move(ids);
+  } else if (ids != ids_) {
     // The last forces by id; both lists ascend when the caller keeps its order, else sort.
     std::vector<std::size_t> order(ids_.size());
     for (std::size_t k = 0; k < order.size(); ++k)
@@ -238,7 +244,10 @@ void ImmersedBoundary::krylov_step(double speed, const AddSpread& add_spread,
   result.iterations = r.iterations;
   result.change = r.residual / (speed * std::sqrt(all_weight));
   // The step's force and field at the solution, and the pressure for it.
-  if (applied != x || r.iterations == 0) {
+  // Collective: a rank without points must still join the pressure solve.
+  int differs = applied != x || r.iterations == 0, any = 0;
+  MPI_Allreduce(&differs, &any, 1, MPI_INT, MPI_MAX, ns_.decomposition().comm());
+  if (any) {
     move_to(x);
     corrected(now);
   }

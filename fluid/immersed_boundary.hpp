@@ -74,8 +74,11 @@ class ImmersedBoundary {
   /// guess) by id while it stays on this rank; one that arrives from another starts from zero.
   /// New positions re-spread the last forces there, so the forcing predict() takes is always
   /// D of the points' forces (plus the body forcing): what the fluid feels is what they carry.
+  /// `forces`, when given, replaces that by-id carry: the caller has brought the last forces of
+  /// the points that changed rank (ImmersedWalls does).
   void set_points(std::vector<IbPoint> points, std::vector<long> ids,
-                  std::vector<std::array<double, 3>> velocity);
+                  std::vector<std::array<double, 3>> velocity,
+                  std::vector<std::array<double, 3>> forces = {});
   /// Velocities only (a wall at rest keeps its points).
   void set_velocities(std::vector<std::array<double, 3>> velocity);
   /// A fixed force per unit mass (cm/s2) on the faces, added to the wall's in every predict()
@@ -89,6 +92,7 @@ class ImmersedBoundary {
   const std::vector<std::array<double, 3>>& point_forces() const { return force_; }
   const std::vector<IbPoint>& points() const { return points_; }
   const std::vector<std::array<double, 3>>& velocities() const { return velocity_; }
+  const std::vector<long>& ids() const { return ids_; }
   /// The total force on the fluid (dyn), summed over all ranks. Collective.
   std::array<double, 3> total_force() const;
   const IbTransfer& transfer() const { return transfer_; }

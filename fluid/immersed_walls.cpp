@@ -28,7 +28,14 @@ ImmersedWalls::ImmersedWalls(NavierStokes& ns, IbOptions options, std::vector<Wa
 void ImmersedWalls::place(double t) {
   const Grid& g = ns_.grid();
   const IbTransfer& transfer = ib_.transfer();
+  const MPI_Comm comm = ns_.decomposition().comm();
+  int me = 0, ranks = 1;
+  MPI_Comm_rank(comm, &me);
+  MPI_Comm_size(comm, &ranks);
   const double cube = std::cbrt(g.cell_volume());
+  const long total = this->points();
+  if (owner_.empty()) owner_.assign(total, -1);
+  std::vector<int> owner(total, -1);
   std::vector<IbPoint> points;
   std::vector<long> ids;
   std::vector<std::array<double, 3>> velocity;
@@ -49,20 +56,62 @@ void ImmersedWalls::place(double t) {
           const double length = g.upper[d] - g.lower[d];
           x[d] = g.lower[d] + std::fmod(std::fmod(x[d] - g.lower[d], length) + length, length);
         }
-      if (transfer.patch_of(x) < 0) continue;
+      const long id = offset_[w] + static_cast<long>(p);
+      owner[id] = transfer.owners().owner(x);
+      if (owner[id] != me) continue;
       points.push_back({x, s.area[p] * cube});
-      ids.push_back(offset_[w] + static_cast<long>(p));
+      ids.push_back(id);
       velocity.push_back(s.v[p]);
       wall_of_.push_back(static_cast<int>(w));
     }
   }
   // Every point somewhere: a point no rank holds sits in a removed block.
   long mine = static_cast<long>(ids.size()), all = 0;
-  MPI_Allreduce(&mine, &all, 1, MPI_LONG, MPI_SUM, ns_.decomposition().comm());
-  UROSIM_CHECK(all == this->points(), "immersed walls: ", this->points() - all, " of ",
-               this->points(), " points at t = ", t,
+  MPI_Allreduce(&mine, &all, 1, MPI_LONG, MPI_SUM, comm);
+  UROSIM_CHECK(all == total, "immersed walls: ", total - all, " of ", total, " points at t = ", t,
                " s lie in removed blocks of the reduced domain; keep the blocks the walls cross");
-  ib_.set_points(std::move(points), std::move(ids), std::move(velocity));
+
+  // The last forces: kept by the points that stay, sent with those that leave. Ids ascend in
+  // both the old and the new lists, and every rank knows every point's old and new owner.
+  const auto& old_ids = ib_.ids();
+  const auto& old_force = ib_.point_forces();
+  std::vector<int> send_count(ranks, 0), recv_count(ranks, 0);
+  std::vector<std::vector<double>> outgoing(ranks);
+  for (std::size_t k = 0; k < old_ids.size(); ++k) {
+    const int to = owner[old_ids[k]];
+    if (to != me && to >= 0) {
+      outgoing[to].insert(outgoing[to].end(), old_force[k].begin(), old_force[k].end());
+      send_count[to] += 3;
+    }
+  }
+  for (const long id : ids)
+    if (owner_[id] != me && owner_[id] >= 0) recv_count[owner_[id]] += 3;
+  std::vector<int> send_at(ranks, 0), recv_at(ranks, 0);
+  for (int r = 1; r < ranks; ++r) {
+    send_at[r] = send_at[r - 1] + send_count[r - 1];
+    recv_at[r] = recv_at[r - 1] + recv_count[r - 1];
+  }
+  std::vector<double> sent, received(recv_at[ranks - 1] + recv_count[ranks - 1]);
+  for (const auto& o : outgoing)
+    sent.insert(sent.end(), o.begin(), o.end());
+  MPI_Alltoallv(sent.data(), send_count.data(), send_at.data(), MPI_DOUBLE, received.data(),
+                recv_count.data(), recv_at.data(), MPI_DOUBLE, comm);
+  std::vector<std::array<double, 3>> force(ids.size(), {0, 0, 0});
+  std::size_t old = 0;
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    const int from = owner_[ids[k]];
+    if (from == me) {
+      while (old_ids[old] < ids[k])
+        ++old;
+      force[k] = old_force[old];
+    } else if (from >= 0) {
+      const double* f = &received[recv_at[from]];
+      force[k] = {f[0], f[1], f[2]};
+      recv_at[from] += 3;
+    }
+  }
+  owner_ = std::move(owner);
+  ib_.set_points(std::move(points), std::move(ids), std::move(velocity), std::move(force));
 }
 
 void ImmersedWalls::build_lumen_force(double t) {

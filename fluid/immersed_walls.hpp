@@ -3,9 +3,10 @@
 /// (fluid/effects/), placed at each new time and handed, rank by rank, to the forcing loop
 /// (immersed_boundary.hpp). Every rank places every point of a kinematic wall (a few flops a
 /// point) and keeps the ones the ownership rule gives it, so points move between ranks as the
-/// wall moves with no message; a point that changes rank starts its new owner's predictor from
-/// zero force. A lumen force (a pressure gradient on the lumen only) is a face field rebuilt
-/// from the walls' lumens each step they move.
+/// wall moves; the last force of a point that changes rank goes with it (its old and new
+/// owners both know it moves, so each pair of ranks exchanges exactly those, in id order), and
+/// the predictor does not depend on the decomposition. A lumen force (a pressure gradient on the
+/// lumen only) is a face field rebuilt from the walls' lumens each step they move.
 #include <array>
 #include <vector>
 
@@ -49,6 +50,7 @@ class ImmersedWalls {
   std::vector<Wall> walls_;
   std::vector<long> offset_;  // the first global id of each wall
   std::vector<int> wall_of_;  // per point this rank holds
+  std::vector<int> owner_;    // per global point: the rank that held it last step (-1: none)
   bool moving_ = false, lumen_forced_ = false;
   std::array<PatchField, 3> lumen_force_;  // cm/s2; allocated only when a wall has one
 };
