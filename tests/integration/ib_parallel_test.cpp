@@ -56,10 +56,10 @@ TEST(IbParallel, MovingChannelIsRankIndependent) {
                           "ib_channel_ranks", 1e-8);
 }
 
-// The conjugate gradient stops where its residual stalls, a decision round-off can move by an
-// iteration in the near-null directions of points denser than the kernel: the decompositions
-// agree to the forcing tolerance (3e-6 measured), not to round-off.
-TEST(IbParallel, MovingChannelByConjugateGradientAgreesToItsTolerance) {
+// The conjugate gradient (the moving wall's default) too: 1e-11 measured. (Before the points
+// took their forces along when they changed rank, the predictors differed and so did the
+// stalls: 3e-6.)
+TEST(IbParallel, MovingChannelByConjugateGradientIsRankIndependent) {
   expect_rank_independent("configs/peristaltic_channel.yaml",
                           with(with(kTight, kCrossing), {"time.end=0.1 s"}), "ib_channel_cg_ranks",
                           1e-4);

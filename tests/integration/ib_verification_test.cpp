@@ -136,5 +136,37 @@ TEST(IbVerification, PeristalticChannelFreePumpingPhi06) {
   check_free_pumping(0.6, "12.5 ms");
 }
 
+// Test 6: a nearly closed lumen, phi 0.9 (the throat 0.1 a = 0.6 h wide, so the two walls'
+// points share cells): both forcing methods stay stable, say how each step ended (converged, at
+// the cap, or stalled at the slip floor), and keep the slip and the forces bounded (measured
+// over 0.5 s: slip 1.4% of the speed, wall force 0.009 dyn, velocity 1.4 c at the throat). The
+// multi-direct loop removes a moving wall's normal slip slowly (why the conjugate gradient is
+// the default there): its slip stays below the flow's speed (0.47 measured), not at 1%.
+void check_nearly_closed(const std::string& method, double slip_bound) {
+  const FluidRun r =
+      run_fluid("configs/peristaltic_channel.yaml",
+                {"fluid.effects.0.prescribed_wall.amplitude_ratio=0.9", "time.fluid_dt=5 ms",
+                 "time.end=0.1 s", "diagnostics=[]", "fluid.immersed_boundary.method=" + method},
+                "ib_nearly_closed_" + method);
+  ASSERT_EQ(r.status, 0) << r.log;
+  const YAML::Node ib = r.summary["immersed_boundary"];
+  const long ended = ib["steps_at_cap"].as<long>() + ib["steps_stalled"].as<long>();
+  std::printf("nearly closed (%s): %ld of %ld steps short of the tolerance, slip %.3g\n",
+              method.c_str(), ended, r.summary["steps"]["fluid"].as<long>(),
+              ib["slip_max"].as<double>());
+  EXPECT_LE(ended, r.summary["steps"]["fluid"].as<long>());
+  EXPECT_LT(ib["slip_max"].as<double>(), slip_bound);
+  EXPECT_LT(r.result("max_velocity"), 5.0);  // cm/s: 5 c
+  for (const char* f : {"wall_force_x", "wall_force_y", "wall_force_z"})
+    EXPECT_LT(std::abs(r.result(f)), 1.0) << f;  // dyn
+}
+
+TEST(IbVerification, NearlyClosedLumenStaysStableByConjugateGradient) {
+  check_nearly_closed("conjugate_gradient", 0.05);
+}
+TEST(IbVerification, NearlyClosedLumenStaysStableByMultiDirect) {
+  check_nearly_closed("multi_direct", 1.0);
+}
+
 }  // namespace
 }  // namespace urosim::testing
