@@ -45,8 +45,11 @@ void pipe(const ImmersedWalls& walls, const NavierStokes& ns, const IbRunFigures
           Summary& summary) {
   const Wall& w = first_wall(walls, "ib_pipe_poiseuille", Kind::kTube, "rigid tube");
   const double r = w.shape().radius, mu = ns.properties().viscosity;
-  const double q = M_PI * axial_force(w, "ib_pipe_poiseuille") * std::pow(r, 4) / (8 * mu);
-  report_flow(walls, ns, f, q, M_PI * r * r, summary);
+  const double g = axial_force(w, "ib_pipe_poiseuille");
+  report_flow(walls, ns, f, M_PI * g * std::pow(r, 4) / (8 * mu), M_PI * r * r, summary);
+  // The wall's shear stress, G R / 2 all round.
+  const double tau = walls.wall_shear_stress(0).mean;
+  summary.result("wall_shear_stress_relative_error", std::abs(tau - g * r / 2) / (g * r / 2));
 }
 
 void duct(const ImmersedWalls& walls, const NavierStokes& ns, const IbRunFigures& f,
@@ -56,9 +59,12 @@ void duct(const ImmersedWalls& walls, const NavierStokes& ns, const IbRunFigures
   double series = 0;  // White Eq 3-48 with a = b
   for (int i = 1; i < 200; i += 2)
     series += std::tanh(i * M_PI / 2) / std::pow(i, 5);
-  const double q = 4 * std::pow(a, 4) * axial_force(w, "ib_square_duct") / (3 * mu) *
-                   (1 - 192 / std::pow(M_PI, 5) * series);
+  const double g = axial_force(w, "ib_square_duct");
+  const double q = 4 * std::pow(a, 4) * g / (3 * mu) * (1 - 192 / std::pow(M_PI, 5) * series);
   report_flow(walls, ns, f, q, 4 * a * a, summary);
+  // The mean wall shear stress balances the lumen's force: G (2a)^2 / (8a) = G a / 2.
+  const double tau = walls.wall_shear_stress(0).mean;
+  summary.result("wall_shear_stress_relative_error", std::abs(tau - g * a / 2) / (g * a / 2));
 }
 
 void peristaltic(const ImmersedWalls& walls, const NavierStokes& ns, const FluidSetup& s,
@@ -185,6 +191,10 @@ void IbStatistics::report(const ImmersedWalls& walls, const FluidSetup& s, Summa
     summary.result(name + "_x", f[0]);
     summary.result(name + "_y", f[1]);
     summary.result(name + "_z", f[2]);
+    const auto tau = walls.wall_shear_stress(static_cast<int>(w));
+    const std::string suffix = walls.walls().size() == 1 ? "" : cat("_", w);
+    summary.result("max_wall_shear_stress" + suffix, tau.max);
+    summary.result("mean_wall_shear_stress" + suffix, tau.mean);
   }
 }
 

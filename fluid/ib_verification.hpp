@@ -4,8 +4,10 @@
 /// (validation.md), and the forcing loop's figures for summary.yaml.
 /// - ib_pipe_poiseuille: a rigid tube with a lumen force G along its axis; the lumen's flow rate
 ///   against Hagen-Poiseuille, pi G R^4 / (8 mu): flow_rate_relative_error, and wall_slip (max
-///   |I(u) - V| at the points over the lumen's mean speed).
-/// - ib_square_duct: the same in a rigid square duct against the series (White Eq 3-48).
+///   |I(u) - V| at the points over the lumen's mean speed), and the mean wall shear stress
+///   against G R / 2, the force balance of the lumen (wall_shear_stress_relative_error).
+/// - ib_square_duct: the same in a rigid square duct against the series (White Eq 3-48), its
+///   mean shear stress against G s / 4.
 /// - peristaltic_pumping: a prescribed peristaltic wave (tube or channel) with its pressure rise;
 ///   the lumen's flow averaged over the run's last period, normalised (pi a^2 c for the tube,
 ///   2 a c per unit depth for the channel): mean_flow_normalised, mean_flow_theory (Shapiro,

@@ -40,6 +40,8 @@ void ImmersedWalls::place(double t) {
   std::vector<long> ids;
   std::vector<std::array<double, 3>> velocity;
   wall_of_.clear();
+  area_.clear();
+  normal_.clear();
   WallState s;
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     walls_[w].place(t, s);
@@ -63,6 +65,8 @@ void ImmersedWalls::place(double t) {
       ids.push_back(id);
       velocity.push_back(s.v[p]);
       wall_of_.push_back(static_cast<int>(w));
+      area_.push_back(s.area[p]);
+      normal_.push_back(s.normal[p]);
     }
   }
   // Every point somewhere: a point no rank holds sits in a removed block.
@@ -188,6 +192,34 @@ double ImmersedWalls::lumen_flow_rate(int w, double at) const {
   double all = 0;
   MPI_Allreduce(&q, &all, 1, MPI_DOUBLE, MPI_SUM, ns_.decomposition().comm());
   return all;
+}
+
+ImmersedWalls::ShearStress ImmersedWalls::wall_shear_stress(int w) const {
+  const double rho = ns_.properties().density;
+  const auto& f = ib_.point_forces();
+  const auto& pts = ib_.points();
+  double top = 0, sum[2] = {0, 0};
+  for (std::size_t p = 0; p < f.size(); ++p) {
+    if (wall_of_[p] != w) continue;
+    std::array<double, 3> t{};
+    double tn = 0;
+    for (int d = 0; d < 3; ++d) {
+      t[d] = -rho * pts[p].volume * f[p][d] / area_[p];
+      tn += t[d] * normal_[p][d];
+    }
+    double tau2 = 0;
+    for (int d = 0; d < 3; ++d)
+      tau2 += (t[d] - tn * normal_[p][d]) * (t[d] - tn * normal_[p][d]);
+    top = std::max(top, std::sqrt(tau2));
+    sum[0] += std::sqrt(tau2) * area_[p];
+    sum[1] += area_[p];
+  }
+  ShearStress s;
+  double all[2];
+  MPI_Allreduce(&top, &s.max, 1, MPI_DOUBLE, MPI_MAX, ns_.decomposition().comm());
+  MPI_Allreduce(sum, all, 2, MPI_DOUBLE, MPI_SUM, ns_.decomposition().comm());
+  s.mean = all[1] > 0 ? all[0] / all[1] : 0.0;
+  return s;
 }
 
 double ImmersedWalls::max_slip() {

@@ -38,6 +38,13 @@ class ImmersedWalls {
   /// The flow rate (cm3/s) through the face plane normal to wall w's axis nearest `at`, over
   /// the faces inside its lumen only at the current time. Collective.
   double lumen_flow_rate(int w, double at) const;
+  /// Wall shear stress on wall w (dyn/cm2): the tangential part of the traction its points
+  /// carry, -rho W F / A (the force on the wall per its area, which is the jump of the fluid's
+  /// traction across it: the shear stress where the fluid beyond is at rest). Collective.
+  struct ShearStress {
+    double max = 0, mean = 0;  ///< over the points; the mean weighted by area
+  };
+  ShearStress wall_shear_stress(int w) const;
   /// max |I(u) - V| over the points (cm/s) in the current field: how well the wall holds.
   /// Fills u's ghosts. Collective.
   double max_slip();
@@ -48,9 +55,11 @@ class ImmersedWalls {
   NavierStokes& ns_;
   ImmersedBoundary ib_;
   std::vector<Wall> walls_;
-  std::vector<long> offset_;  // the first global id of each wall
-  std::vector<int> wall_of_;  // per point this rank holds
-  std::vector<int> owner_;    // per global point: the rank that held it last step (-1: none)
+  std::vector<long> offset_;                   // the first global id of each wall
+  std::vector<int> wall_of_;                   // per point this rank holds
+  std::vector<double> area_;                   // per point this rank holds (cm2)
+  std::vector<std::array<double, 3>> normal_;  // per point this rank holds
+  std::vector<int> owner_;  // per global point: the rank that held it last step (-1: none)
   bool moving_ = false, lumen_forced_ = false;
   std::array<PatchField, 3> lumen_force_;  // cm/s2; allocated only when a wall has one
 };

@@ -43,6 +43,13 @@ void check_lumen_flow(const std::string& scene, const std::string& name) {
   EXPECT_GE(order, 1.0);
   EXPECT_LT(fine.result("wall_slip"), 1e-3);
   EXPECT_EQ(fine.summary["immersed_boundary"]["steps_at_cap"].as<long>(), 0);
+  // The mean wall shear stress from the points' traction against the lumen's force balance:
+  // within 15% (measured 8.9% for the pipe, 11.8% for the duct at 32 cells: the kernel spreads part
+  // of the wall's force beyond it, where the box walls take it, so the points carry 8.5% more than
+  // the lumen's body force).
+  std::printf("%s: mean wall shear stress error %.3g at 32 cells\n", name.c_str(),
+              fine.result("wall_shear_stress_relative_error"));
+  EXPECT_LT(fine.result("wall_shear_stress_relative_error"), 0.15);
 }
 
 TEST(IbVerification, RigidPipeFlowRateMatchesHagenPoiseuille) {
@@ -166,6 +173,29 @@ TEST(IbVerification, NearlyClosedLumenStaysStableByConjugateGradient) {
 }
 TEST(IbVerification, NearlyClosedLumenStaysStableByMultiDirect) {
   check_nearly_closed("multi_direct", 1.0);
+}
+
+// Test 3, long: the axisymmetric tube (phi 0.4) on 2 ranks, within 10% of the theory at free
+// pumping and within 0.05 pi a^2 c of it at the adverse rise that halves the free flow,
+//   dP = (Theta_0 / 2) 8 mu lambda c J_4 / a^2   (validation.md).
+TEST(LongIbVerification, PeristalticTubeAgainstShapiro) {
+  const double phi = 0.4, a = 0.1, lambda = 2, c = 1, mu = 1, p2 = phi * phi;
+  const double j4 = (2 + 3 * p2) / (2 * std::pow(1 - p2, 3.5));
+  const double free_flow = p2 * (16 - p2) / (2 * (2 + 3 * p2));
+  const double rise = free_flow / 2 * 8 * mu * lambda * c * j4 / (a * a);
+  const FluidRun free = run_fluid("configs/peristaltic_pump.yaml", {}, "peristaltic_tube_free", 2);
+  ASSERT_EQ(free.status, 0) << free.log;
+  const FluidRun adverse = run_fluid("configs/peristaltic_pump.yaml",
+                                     {cat("fluid.effects.0.prescribed_wall.pressure_rise=", rise)},
+                                     "peristaltic_tube_adverse", 2);
+  ASSERT_EQ(adverse.status, 0) << adverse.log;
+  std::printf("peristaltic tube: free %.4f (theory %.4f), adverse dP %.4g Ba: %.4f (theory %.4f)\n",
+              free.result("mean_flow_normalised"), free.result("mean_flow_theory"), rise,
+              adverse.result("mean_flow_normalised"), adverse.result("mean_flow_theory"));
+  EXPECT_NEAR(free.result("mean_flow_theory"), free_flow, 1e-12);
+  EXPECT_NEAR(adverse.result("mean_flow_theory"), free_flow / 2, 1e-12);
+  EXPECT_LT(free.result("mean_flow_relative_error"), 0.10);
+  EXPECT_LT(std::abs(adverse.result("mean_flow_error")), 0.05);
 }
 
 }  // namespace
