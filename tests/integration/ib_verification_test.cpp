@@ -25,61 +25,49 @@ FluidRun run_across(const std::string& scene, int n, const std::string& name) {
                    cat(name, "_", n));
 }
 
-// Test 1: the flow rate of the lumen against its exact value at 16 and 32 cells across: within
-// 8% at 32 (measured 0.13% for the pipe, 0.10% for the duct), falling at order >= 1 (measured
-// 3.2 for the pipe: the retraction cancels the first-order wall shift, 0.40 h with none, and
-// leaves the second-order rest), and the points' velocity after the step below 1e-3 of the mean
-// (measured 9.4e-4 and 7.1e-4: the floor that points denser than the kernel resolves leave).
-void check_lumen_flow(const std::string& scene, const std::string& name) {
-  const FluidRun coarse = run_across(scene, 16, name), fine = run_across(scene, 32, name);
+// Test 1: the flow rate of the lumen against its exact value at n and 2n cells across: within
+// `bound` at 2n (measured at 32: 0.13% for the pipe, 0.10% for the duct; at 64: 0.019% for the
+// pipe), falling at order >= 1 (measured 3.2 for the pipe from 16: the retraction cancels the
+// first-order wall shift, 0.40 h with none, and leaves the second-order rest), and the points'
+// velocity after the step below 1e-3 of the mean (9.4e-4 and 7.1e-4 at 32: the floor that
+// points denser than the kernel resolves leave).
+void check_lumen_flow(const std::string& scene, const std::string& name, int n, double bound) {
+  const FluidRun coarse = run_across(scene, n, name), fine = run_across(scene, 2 * n, name);
   ASSERT_EQ(coarse.status, 0) << coarse.log;
   ASSERT_EQ(fine.status, 0) << fine.log;
-  const double e16 = coarse.result("flow_rate_relative_error");
-  const double e32 = fine.result("flow_rate_relative_error");
-  const double order = std::log2(e16 / e32);
-  std::printf("%s: flow-rate error %.4g at 16 cells, %.4g at 32, order %.2f\n", name.c_str(), e16,
-              e32, order);
-  EXPECT_LT(e32, 0.08);
+  const double e1 = coarse.result("flow_rate_relative_error");
+  const double e2 = fine.result("flow_rate_relative_error");
+  const double order = std::log2(e1 / e2);
+  std::printf("%s: flow-rate error %.4g at %d cells, %.4g at %d, order %.2f\n", name.c_str(), e1, n,
+              e2, 2 * n, order);
+  EXPECT_LT(e2, bound);
   EXPECT_GE(order, 1.0);
   EXPECT_LT(fine.result("wall_slip"), 1e-3);
   EXPECT_EQ(fine.summary["immersed_boundary"]["steps_at_cap"].as<long>(), 0);
   // The mean wall shear stress from the points' traction against the lumen's force balance:
-  // within 15% (measured 8.9% for the pipe, 11.8% for the duct at 32 cells: the kernel spreads part
-  // of the wall's force beyond it, where the box walls take it, so the points carry 8.5% more than
-  // the lumen's body force).
-  std::printf("%s: mean wall shear stress error %.3g at 32 cells\n", name.c_str(),
-              fine.result("wall_shear_stress_relative_error"));
+  // within 15% (measured 8.9% for the pipe, 11.8% for the duct at 32 cells: the kernel spreads
+  // part of the wall's force beyond it, where the box walls take it, so the points carry 8.5%
+  // more than the lumen's body force).
+  std::printf("%s: mean wall shear stress error %.3g at %d cells\n", name.c_str(),
+              fine.result("wall_shear_stress_relative_error"), 2 * n);
   EXPECT_LT(fine.result("wall_shear_stress_relative_error"), 0.15);
 }
 
 TEST(IbVerification, RigidPipeFlowRateMatchesHagenPoiseuille) {
-  check_lumen_flow("configs/ib_pipe_poiseuille.yaml", "ib_pipe");
+  check_lumen_flow("configs/ib_pipe_poiseuille.yaml", "ib_pipe", 16, 0.08);
 }
 
 TEST(IbVerification, RigidDuctFlowRateMatchesTheSeries) {
-  check_lumen_flow("configs/ib_duct.yaml", "ib_duct");
+  check_lumen_flow("configs/ib_duct.yaml", "ib_duct", 16, 0.08);
 }
 
-// Test 1, long: within 3% at 64 cells across (measured 0.019% for the pipe), the order from 32.
-void check_lumen_flow_fine(const std::string& scene, const std::string& name) {
-  const FluidRun mid = run_across(scene, 32, name), fine = run_across(scene, 64, name);
-  ASSERT_EQ(mid.status, 0) << mid.log;
-  ASSERT_EQ(fine.status, 0) << fine.log;
-  const double e32 = mid.result("flow_rate_relative_error");
-  const double e64 = fine.result("flow_rate_relative_error");
-  std::printf("%s: flow-rate error %.4g at 32 cells, %.4g at 64, order %.2f\n", name.c_str(), e32,
-              e64, std::log2(e32 / e64));
-  EXPECT_LT(e64, 0.03);
-  EXPECT_GE(std::log2(e32 / e64), 1.0);
-  EXPECT_LT(fine.result("wall_slip"), 1e-3);
-}
-
+// Test 1, long: within 3% at 64 cells across, the order from 32.
 TEST(LongIbVerification, RigidPipeAt64Cells) {
-  check_lumen_flow_fine("configs/ib_pipe_poiseuille.yaml", "ib_pipe");
+  check_lumen_flow("configs/ib_pipe_poiseuille.yaml", "ib_pipe", 32, 0.03);
 }
 
 TEST(LongIbVerification, RigidDuctAt64Cells) {
-  check_lumen_flow_fine("configs/ib_duct.yaml", "ib_duct");
+  check_lumen_flow("configs/ib_duct.yaml", "ib_duct", 32, 0.03);
 }
 
 // Test 2: Schäfer & Turek 2D-1 (Re 20) at D/h = 16: the drag coefficient within 6% of 5.5795
