@@ -105,15 +105,7 @@ IbStepResult ImmersedBoundary::step(double dt) {
       else
         std::fill(f.storage().begin(), f.storage().end(), 0.0);
     }
-    // Spread into the ghosted scratch, then add its interior (force_field_ has no ghosts).
-    for (auto& f : spread_)
-      std::fill(f.storage().begin(), f.storage().end(), 0.0);
-    transfer_.spread(points_, force_, spread_);
-    for (int d = 0; d < 3; ++d)
-      for (std::size_t q = 0; q < spread_[d].size(); ++q)
-        for_each_cell(spread_[d][q].box(), [&](int i, int j, int l) {
-          force_field_[d][q](i, j, l) += spread_[d][q](i, j, l);
-        });
+    add_spread(force_, 0.0);
     respread_ = false;
   }
   ns_.predict(dt);
@@ -131,24 +123,13 @@ IbStepResult ImmersedBoundary::step(double dt) {
   bool solved = false;
   // u* already holds the last step's force (predict() took force_field_): the loop corrects it
   // (a wall at rest in a steady flow: no iteration at all), and the corrections join it.
-  const auto add_spread = [&](const std::vector<std::array<double, 3>>& values) {
-    for (auto& f : spread_)
-      std::fill(f.storage().begin(), f.storage().end(), 0.0);
-    transfer_.spread(points_, values, spread_);
-    for (int d = 0; d < 3; ++d)
-      for (std::size_t q = 0; q < u[d].size(); ++q)
-        for_each_cell(u[d][q].box(), [&](int i, int j, int l) {
-          u[d][q](i, j, l) += dt * spread_[d][q](i, j, l);
-          force_field_[d][q](i, j, l) += spread_[d][q](i, j, l);
-        });
-  };
   const auto solve = [&](bool full) {
     result.pressure = ns_.solve_pressure(full || !options_.single_pass ? 0 : 1);
     result.pressure_iterations += result.pressure.iterations;
     solved = true;
   };
   if (options_.method == IbMethod::kConjugateGradient) {
-    krylov_step(speed, add_spread, result);
+    krylov_step(dt, speed, result);
     ns_.correct();  // Eq 2.58
     return result;
   }
@@ -182,7 +163,7 @@ IbStepResult ImmersedBoundary::step(double dt) {
       for (int d = 0; d < 3; ++d)
         force_[p][d] += update_[p][d];
     // u_bar += dt D(update) (Eq 2.56), then p from it (Eq 2.57).
-    add_spread(update_);
+    add_spread(update_, dt);
     solve(false);
   }
   if (!solved || options_.single_pass) solve(true);
@@ -190,9 +171,21 @@ IbStepResult ImmersedBoundary::step(double dt) {
   return result;
 }
 
-template <typename AddSpread>
-void ImmersedBoundary::krylov_step(double speed, const AddSpread& add_spread,
-                                   IbStepResult& result) {
+void ImmersedBoundary::add_spread(const std::vector<std::array<double, 3>>& values, double dt) {
+  // Into the ghosted scratch (the ghosts' share goes to its owners), then its interior.
+  for (auto& f : spread_)
+    std::fill(f.storage().begin(), f.storage().end(), 0.0);
+  transfer_.spread(points_, values, spread_);
+  auto& u = ns_.state().u;
+  for (int d = 0; d < 3; ++d)
+    for (std::size_t q = 0; q < spread_[d].size(); ++q)
+      for_each_cell(spread_[d][q].box(), [&](int i, int j, int l) {
+        if (dt != 0) u[d][q](i, j, l) += dt * spread_[d][q](i, j, l);
+        force_field_[d][q](i, j, l) += spread_[d][q](i, j, l);
+      });
+}
+
+void ImmersedBoundary::krylov_step(double dt, double speed, IbStepResult& result) {
   // The force update x that leaves the corrected velocity at the points equal to V:
   //   I(P(u* + dt D x)) = V,  i.e.  A x = V - I(P u*),  A x = I(P(dt D x)),
   // P the projection (linear: its pressure has no boundary source beyond what u* brings, so A x
@@ -222,7 +215,7 @@ void ImmersedBoundary::krylov_step(double speed, const AddSpread& add_spread,
     for (std::size_t p = 0; p < n; ++p)
       for (int d = 0; d < 3; ++d)
         update_[p][d] = to[3 * p + d] - applied[3 * p + d];
-    add_spread(update_);
+    add_spread(update_, dt);
     applied = to;
   };
   const PointPcg::Apply apply = [&](const std::vector<double>& v, std::vector<double>& out) {

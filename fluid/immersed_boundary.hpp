@@ -98,8 +98,9 @@ class ImmersedBoundary {
   const IbTransfer& transfer() const { return transfer_; }
 
  private:
-  template <typename AddSpread>
-  void krylov_step(double speed, const AddSpread& add_spread, IbStepResult& result);
+  void krylov_step(double dt, double speed, IbStepResult& result);
+  /// force_field_ += D(values), and u += dt D(values) (dt 0: the forcing only).
+  void add_spread(const std::vector<std::array<double, 3>>& values, double dt);
   NavierStokes& ns_;
   IbOptions options_;
   IbTransfer transfer_;
