@@ -82,12 +82,6 @@ void ImmersedBoundary::set_points(std::vector<IbPoint> points, std::vector<long>
   update_.resize(points_.size());
 }
 
-void ImmersedBoundary::set_velocities(std::vector<std::array<double, 3>> velocity) {
-  UROSIM_CHECK(velocity.size() == points_.size(), "immersed boundary: ", velocity.size(),
-               " velocities for ", points_.size(), " points");
-  velocity_ = std::move(velocity);
-}
-
 void ImmersedBoundary::set_body_forcing(const std::array<PatchField, 3>* f) {
   body_ = f;
   respread_ = true;

@@ -79,8 +79,6 @@ class ImmersedBoundary {
   void set_points(std::vector<IbPoint> points, std::vector<long> ids,
                   std::vector<std::array<double, 3>> velocity,
                   std::vector<std::array<double, 3>> forces = {});
-  /// Velocities only (a wall at rest keeps its points).
-  void set_velocities(std::vector<std::array<double, 3>> velocity);
   /// A fixed force per unit mass (cm/s2) on the faces, added to the wall's in every predict()
   /// (a lumen-only pressure gradient); nullptr for none. Kept by pointer.
   void set_body_forcing(const std::array<PatchField, 3>* f);

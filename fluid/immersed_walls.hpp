@@ -30,7 +30,6 @@ class ImmersedWalls {
   const std::vector<Wall>& walls() const { return walls_; }
   long points() const;            ///< over all walls
   double max_wall_speed() const;  ///< cm/s over the run
-  const ImmersedBoundary& forcing() const { return ib_; }
 
   /// The force of the fluid on wall w (dyn): minus the force its points put on the fluid in the
   /// last step. Collective.

@@ -137,7 +137,7 @@ TEST(IbVerification, PeristalticChannelFreePumpingPhi06) {
 // over 0.5 s: slip 1.4% of the speed, wall force 0.009 dyn, velocity 1.4 c at the throat). The
 // multi-direct loop removes a moving wall's normal slip slowly (why the conjugate gradient is
 // the default there): its slip stays below the flow's speed (0.47 measured), not at 1%.
-void check_nearly_closed(const std::string& method, double slip_bound) {
+void check_nearly_closed(const std::string& method, double slip_bound, bool reaches_cap) {
   const FluidRun r =
       run_fluid("configs/peristaltic_channel.yaml",
                 {"fluid.effects.0.prescribed_wall.amplitude_ratio=0.9", "time.fluid_dt=5 ms",
@@ -149,7 +149,10 @@ void check_nearly_closed(const std::string& method, double slip_bound) {
   std::printf("nearly closed (%s): %ld of %ld steps short of the tolerance, slip %.3g\n",
               method.c_str(), ended, r.summary["steps"]["fluid"].as<long>(),
               ib["slip_max"].as<double>());
-  EXPECT_LE(ended, r.summary["steps"]["fluid"].as<long>());
+  // The CG ends every step at the slip floor before its cap (20 of 20 stalled, measured); the
+  // loop, slower on a moving wall, ends every one at the cap.
+  EXPECT_EQ(ib["steps_at_cap"].as<long>() > 0, reaches_cap);
+  EXPECT_EQ(ended, r.summary["steps"]["fluid"].as<long>());
   EXPECT_LT(ib["slip_max"].as<double>(), slip_bound);
   EXPECT_LT(r.result("max_velocity"), 5.0);  // cm/s: 5 c
   for (const char* f : {"wall_force_x", "wall_force_y", "wall_force_z"})
@@ -157,10 +160,10 @@ void check_nearly_closed(const std::string& method, double slip_bound) {
 }
 
 TEST(IbVerification, NearlyClosedLumenStaysStableByConjugateGradient) {
-  check_nearly_closed("conjugate_gradient", 0.05);
+  check_nearly_closed("conjugate_gradient", 0.05, false);
 }
 TEST(IbVerification, NearlyClosedLumenStaysStableByMultiDirect) {
-  check_nearly_closed("multi_direct", 1.0);
+  check_nearly_closed("multi_direct", 1.0, true);
 }
 
 // Test 3, long: the axisymmetric tube (phi 0.4) on 2 ranks, within 10% of the theory at free
