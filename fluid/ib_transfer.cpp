@@ -83,11 +83,25 @@ IbTransfer::Stencil IbTransfer::stencil(int c, const std::array<double, 3>& x) c
   return s;
 }
 
+IbTransfer::Stencils IbTransfer::stencils(std::span<const IbPoint> points) const {
+  Stencils s;
+  s.reserve(3 * points.size());
+  for (const IbPoint& p : points)
+    for (int c = 0; c < 3; ++c)
+      s.push_back(stencil(c, p.x));
+  return s;
+}
+
 void IbTransfer::interpolate(const std::array<PatchField, 3>& u, std::span<const IbPoint> points,
                              std::span<std::array<double, 3>> out) const {
-  for (std::size_t k = 0; k < points.size(); ++k)
+  interpolate(u, stencils(points), out);
+}
+
+void IbTransfer::interpolate(const std::array<PatchField, 3>& u, const Stencils& stencils,
+                             std::span<std::array<double, 3>> out) const {
+  for (std::size_t k = 0; k < out.size(); ++k)
     for (int c = 0; c < 3; ++c) {
-      const Stencil s = stencil(c, points[k].x);
+      const Stencil& s = stencils[3 * k + c];
       const CellField& f = u[c][s.patch];
       double sum = 0;
       for (int e = 0; e < s.count[2]; ++e)
@@ -102,9 +116,14 @@ void IbTransfer::interpolate(const std::array<PatchField, 3>& u, std::span<const
 
 void IbTransfer::interpolate_gradient(const PatchField& p, std::span<const IbPoint> points,
                                       std::span<std::array<double, 3>> out) const {
-  for (std::size_t k = 0; k < points.size(); ++k)
+  interpolate_gradient(p, stencils(points), out);
+}
+
+void IbTransfer::interpolate_gradient(const PatchField& p, const Stencils& stencils,
+                                      std::span<std::array<double, 3>> out) const {
+  for (std::size_t k = 0; k < out.size(); ++k)
     for (int c = 0; c < 3; ++c) {
-      const Stencil s = stencil(c, points[k].x);
+      const Stencil& s = stencils[3 * k + c];
       const CellField& f = p[s.patch];
       std::array<int, 3> back{};
       back[c] = 1;
@@ -124,10 +143,16 @@ void IbTransfer::interpolate_gradient(const PatchField& p, std::span<const IbPoi
 void IbTransfer::spread(std::span<const IbPoint> points,
                         std::span<const std::array<double, 3>> values,
                         std::array<PatchField, 3>& f) const {
+  spread(points, stencils(points), values, f);
+}
+
+void IbTransfer::spread(std::span<const IbPoint> points, const Stencils& stencils,
+                        std::span<const std::array<double, 3>> values,
+                        std::array<PatchField, 3>& f) const {
   const double inv_volume = 1.0 / grid_.cell_volume();
   for (std::size_t k = 0; k < points.size(); ++k)
     for (int c = 0; c < 3; ++c) {
-      const Stencil s = stencil(c, points[k].x);
+      const Stencil& s = stencils[3 * k + c];
       CellField& g = f[c][s.patch];
       const double amount = values[k][c] * points[k].volume * inv_volume;
       for (int e = 0; e < s.count[2]; ++e)

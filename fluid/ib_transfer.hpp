@@ -42,33 +42,52 @@ Ownership ownership(const Grid& grid, const Decomposition& dec);
 
 class IbTransfer {
  public:
-  IbTransfer(const Grid& grid, const Decomposition& dec, DeltaKernel kernel);
-
-  /// The local patch whose cells hold x, or -1 (another rank's, outside the grid, or in a
-  /// removed block): by ownership(), the coupler's rule.
-  int patch_of(const std::array<double, 3>& x) const;
-  /// out[k] = I(u) at point k (each held by this rank). u's ghosts filled.
-  void interpolate(const std::array<PatchField, 3>& u, std::span<const IbPoint> points,
-                   std::span<std::array<double, 3>> out) const;
-  /// out[k] = I(grad p): each component of the face gradient (p(i) - p(i - e_c)) / h_c of the
-  /// cell field p (ghosts filled), interpolated as that component is.
-  void interpolate_gradient(const PatchField& p, std::span<const IbPoint> points,
-                            std::span<std::array<double, 3>> out) const;
-  /// f += D(values); collective (the ghosts' share goes to its owners).
-  void spread(std::span<const IbPoint> points, std::span<const std::array<double, 3>> values,
-              std::array<PatchField, 3>& f) const;
-
-  DeltaKernel kernel() const { return kernel_; }
-  /// The rule that gives each position its rank (common/ownership.hpp).
-  const Ownership& owners() const { return ownership_; }
-
- private:
+  /// One point's kernel for one component: where it starts, how far it reaches (truncated at
+  /// the domain's faces) and its weights along each direction.
   struct Stencil {
     int patch = -1;
     std::array<int, 3> first{};                     // the first grid index along each direction
     std::array<int, 3> count{};                     // how many (<= 4)
     std::array<std::array<double, 4>, 3> weight{};  // along each direction, summing to 1
   };
+  /// Three per point (x, y, z components), for points that stay put over several transfers:
+  /// the forcing loop's iterations reuse them (finding a kernel's cells and weights, and checking
+  /// it against removed blocks, cost more than applying it).
+  using Stencils = std::vector<Stencil>;
+
+  IbTransfer(const Grid& grid, const Decomposition& dec, DeltaKernel kernel);
+
+  /// The local patch whose cells hold x, or -1 (another rank's, outside the grid, or in a
+  /// removed block): by ownership(), the coupler's rule.
+  int patch_of(const std::array<double, 3>& x) const;
+  /// The stencils of points held by this rank.
+  /// @throws RunError when a kernel reaches a removed block, naming the point.
+  Stencils stencils(std::span<const IbPoint> points) const;
+
+  /// out[k] = I(u) at point k (each held by this rank). u's ghosts filled.
+  void interpolate(const std::array<PatchField, 3>& u, std::span<const IbPoint> points,
+                   std::span<std::array<double, 3>> out) const;
+  void interpolate(const std::array<PatchField, 3>& u, const Stencils& stencils,
+                   std::span<std::array<double, 3>> out) const;
+  /// out[k] = I(grad p): each component of the face gradient (p(i) - p(i - e_c)) / h_c of the
+  /// cell field p (ghosts filled), interpolated as that component is.
+  void interpolate_gradient(const PatchField& p, std::span<const IbPoint> points,
+                            std::span<std::array<double, 3>> out) const;
+  void interpolate_gradient(const PatchField& p, const Stencils& stencils,
+                            std::span<std::array<double, 3>> out) const;
+  /// f += D(values); collective (the ghosts' share goes to its owners).
+  void spread(std::span<const IbPoint> points, std::span<const std::array<double, 3>> values,
+              std::array<PatchField, 3>& f) const;
+  /// The same with the points' stencils (stencils(points)).
+  void spread(std::span<const IbPoint> points, const Stencils& stencils,
+              std::span<const std::array<double, 3>> values, std::array<PatchField, 3>& f) const;
+
+  DeltaKernel kernel() const { return kernel_; }
+  const Grid& grid() const { return grid_; }
+  /// The rule that gives each position its rank (common/ownership.hpp).
+  const Ownership& owners() const { return ownership_; }
+
+ private:
   Stencil stencil(int c, const std::array<double, 3>& x) const;
   Grid grid_;
   const Decomposition& dec_;

@@ -75,6 +75,7 @@ void ImmersedBoundary::set_points(std::vector<IbPoint> points, std::vector<long>
     ids_ = std::move(ids);
   }
   points_ = std::move(points);
+  stencils_ = transfer_.stencils(points_);
   velocity_ = std::move(velocity);
   respread_ = true;
   interpolated_.resize(points_.size());
@@ -129,8 +130,8 @@ IbStepResult ImmersedBoundary::step(double dt) {
   }
   for (int k = 1;; ++k) {
     // The velocity at the points once the last pressure corrects u_bar.
-    transfer_.interpolate(u, points_, interpolated_);
-    transfer_.interpolate_gradient(ns_.correcting_pressure(), points_, gradient_);
+    transfer_.interpolate(u, stencils_, interpolated_);
+    transfer_.interpolate_gradient(ns_.correcting_pressure(), stencils_, gradient_);
     const double c = ns_.correction_factor();
     double slip = 0, change = 0;
     for (std::size_t p = 0; p < points_.size(); ++p)
@@ -169,7 +170,7 @@ void ImmersedBoundary::add_spread(const std::vector<std::array<double, 3>>& valu
   // Into the ghosted scratch (the ghosts' share goes to its owners), then its interior.
   for (auto& f : spread_)
     std::fill(f.storage().begin(), f.storage().end(), 0.0);
-  transfer_.spread(points_, values, spread_);
+  transfer_.spread(points_, stencils_, values, spread_);
   auto& u = ns_.state().u;
   for (int d = 0; d < 3; ++d)
     for (std::size_t q = 0; q < spread_[d].size(); ++q)
@@ -192,8 +193,8 @@ void ImmersedBoundary::krylov_step(double dt, double speed, IbStepResult& result
   const auto corrected = [&](std::vector<double>& out) {
     result.pressure = ns_.solve_pressure();
     result.pressure_iterations += result.pressure.iterations;
-    transfer_.interpolate(u, points_, interpolated_);
-    transfer_.interpolate_gradient(ns_.correcting_pressure(), points_, gradient_);
+    transfer_.interpolate(u, stencils_, interpolated_);
+    transfer_.interpolate_gradient(ns_.correcting_pressure(), stencils_, gradient_);
     out.resize(3 * n);
     for (std::size_t p = 0; p < n; ++p)
       for (int d = 0; d < 3; ++d)

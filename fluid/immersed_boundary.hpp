@@ -103,6 +103,7 @@ class ImmersedBoundary {
   IbOptions options_;
   IbTransfer transfer_;
   std::vector<IbPoint> points_;
+  IbTransfer::Stencils stencils_;  // the points' kernels, made once per set_points
   std::vector<long> ids_;
   bool respread_ = true;  // force_field_ is out of date with the points or the body forcing
   const std::array<PatchField, 3>* body_ = nullptr;
