@@ -205,7 +205,7 @@ BoomerAmgPcgSolver::BoomerAmgPcgSolver(const Decomposition& dec, const std::vect
   HYPRE_ParCSRPCGCreate(comm_, &pcg_);
   HYPRE_ParCSRPCGSetTol(pcg_, options.tolerance);
   HYPRE_ParCSRPCGSetMaxIter(pcg_, options.max_iterations);
-  max_iterations_ = options.max_iterations;
+  max_iterations_ = cap_ = options.max_iterations;
   HYPRE_ParCSRPCGSetTwoNorm(pcg_, 1);
   HYPRE_ParCSRPCGSetPrintLevel(pcg_, 0);
   if (shifted_condition(problem) < kDiagonalEnough) {
@@ -272,12 +272,22 @@ SolveResult BoomerAmgPcgSolver::solve(PatchField& b, PatchField& x) {
   HYPRE_IJVectorAssemble(b_);
   HYPRE_IJVectorAssemble(x_);
 
+  HYPRE_ClearAllErrors();
   HYPRE_ParCSRPCGSolve(pcg_, par_a_, par_b_, par_x_);
   SolveResult r;
   HYPRE_Int it = 0;
   HYPRE_ParCSRPCGGetNumIterations(pcg_, &it);
   r.iterations = it;
   HYPRE_ParCSRPCGGetFinalRelativeResidualNorm(pcg_, &r.relative_residual);
+  // A CG that stops short of its cap, flags no convergence and reports a residual of 0 (or
+  // none) broke down (an indefinite preconditioner: PFMG's red-black sweeps on the ureter's
+  // reduced domain, after one iteration): its answer is not a solution. hypre also flags a solve
+  // that met its tolerance but not a stricter recheck; that one has a residual and is kept.
+  const bool flagged = HYPRE_CheckError(HYPRE_GetError(), HYPRE_ERROR_CONV) != 0;
+  if (flagged && it < cap_ && !(r.relative_residual > 0 && r.relative_residual < 1))
+    throw RunError(cat("linear solve: hypre's CG broke down after ", it,
+                       " iteration(s) without converging; accepted: another "
+                       "fluid.pressure_solver.method (boomeramg_pcg, pfmg_pcg)"));
 
   HYPRE_IJVectorGetValues(x_, n, indices_.data(), x_buf_.data());
   if (singular_) remove_mean(x_buf_, comm_);
@@ -289,7 +299,9 @@ SolveResult BoomerAmgPcgSolver::solve(PatchField& b, PatchField& x) {
 
 SolveResult BoomerAmgPcgSolver::solve_capped(PatchField& b, PatchField& x, int max_iterations) {
   HYPRE_ParCSRPCGSetMaxIter(pcg_, max_iterations);
+  cap_ = max_iterations;
   const SolveResult r = solve(b, x);
+  cap_ = max_iterations_;
   HYPRE_ParCSRPCGSetMaxIter(pcg_, max_iterations_);
   return r;
 }

@@ -35,6 +35,7 @@ class BoomerAmgPcgSolver final : public LinearSolver {
 
  private:
   int max_iterations_ = 0;
+  int cap_ = 0;  // the cap of the solve under way
   // The preconditioner CG calls for a singular system: one V-cycle, then the output's mean
   // removed. `self` is this solver (hypre hands the precond_data back untouched).
   static HYPRE_Int mean_free_vcycle(HYPRE_Solver self, HYPRE_ParCSRMatrix a, HYPRE_ParVector r,

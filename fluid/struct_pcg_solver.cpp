@@ -1,5 +1,7 @@
 #include "fluid/struct_pcg_solver.hpp"
 
+#include "common/error.hpp"
+
 #include <algorithm>
 #include <array>
 #include <stdexcept>
@@ -75,7 +77,7 @@ StructPcgSolver::StructPcgSolver(const Decomposition& dec, const std::vector<Box
   HYPRE_StructPCGCreate(comm_, &pcg_);
   HYPRE_StructPCGSetTol(pcg_, options.tolerance);
   HYPRE_StructPCGSetMaxIter(pcg_, options.max_iterations);
-  max_iterations_ = options.max_iterations;
+  max_iterations_ = cap_ = options.max_iterations;
   HYPRE_StructPCGSetTwoNorm(pcg_, 1);
   if (shifted_condition(problem) < kDiagonalEnough) {
     // A well-conditioned Helmholtz system: diagonal scaling, no hierarchy to build or cycle.
@@ -87,10 +89,11 @@ StructPcgSolver::StructPcgSolver(const Decomposition& dec, const std::vector<Box
     HYPRE_StructPFMGSetZeroGuess(pfmg_);
     // Symmetric red-black Gauss-Seidel keeps CG's preconditioner symmetric, but not once
     // coarsening leaves a periodic direction of odd length (down to 1 cell, its own neighbour):
-    // there the colouring breaks and CG stalls (tests: WallsAndAThinPeriodicDirection). Weighted
-    // Jacobi is symmetric on any grid.
+    // there the colouring breaks and CG stalls (tests: WallsAndAThinPeriodicDirection), and on
+    // a reduced domain's many boxes (the ureter's 854 blocks of 8^3 at Domain 1: CG broke down
+    // after one iteration, every solve). Weighted Jacobi is symmetric on any grid.
     const bool any_periodic = dec.periodic()[0] || dec.periodic()[1] || dec.periodic()[2];
-    HYPRE_StructPFMGSetRelaxType(pfmg_, any_periodic ? 1 : 2);
+    HYPRE_StructPFMGSetRelaxType(pfmg_, any_periodic || dec.reduced() ? 1 : 2);
     HYPRE_StructPFMGSetNumPreRelax(pfmg_, options.relax_sweeps);
     HYPRE_StructPFMGSetNumPostRelax(pfmg_, options.relax_sweeps);
     if (singular_) {
@@ -247,12 +250,22 @@ SolveResult StructPcgSolver::solve(PatchField& b, PatchField& x) {
     HYPRE_StructPCGSetup(pcg_, a_, b_.handle, x_.handle);
     set_up_ = true;
   }
+  HYPRE_ClearAllErrors();
   HYPRE_StructPCGSolve(pcg_, a_, b_.handle, x_.handle);
   SolveResult r;
   HYPRE_Int it = 0;
   HYPRE_StructPCGGetNumIterations(pcg_, &it);
   r.iterations = it;
   HYPRE_StructPCGGetFinalRelativeResidualNorm(pcg_, &r.relative_residual);
+  // A CG that stops short of its cap, flags no convergence and reports a residual of 0 (or
+  // none) broke down (an indefinite preconditioner: PFMG's red-black sweeps on the ureter's
+  // reduced domain, after one iteration): its answer is not a solution. hypre also flags a solve
+  // that met its tolerance but not a stricter recheck; that one has a residual and is kept.
+  const bool flagged = HYPRE_CheckError(HYPRE_GetError(), HYPRE_ERROR_CONV) != 0;
+  if (flagged && it < cap_ && !(r.relative_residual > 0 && r.relative_residual < 1))
+    throw RunError(cat("linear solve: hypre's CG broke down after ", it,
+                       " iteration(s) without converging; accepted: another "
+                       "fluid.pressure_solver.method (boomeramg_pcg, pfmg_pcg)"));
 
   if (!x_.borrowed) {
     std::array<HYPRE_Int, 3> lo{}, hi{}, glo{}, ghi{};
@@ -269,7 +282,9 @@ SolveResult StructPcgSolver::solve(PatchField& b, PatchField& x) {
 
 SolveResult StructPcgSolver::solve_capped(PatchField& b, PatchField& x, int max_iterations) {
   HYPRE_StructPCGSetMaxIter(pcg_, max_iterations);
+  cap_ = max_iterations;
   const SolveResult r = solve(b, x);
+  cap_ = max_iterations_;
   HYPRE_StructPCGSetMaxIter(pcg_, max_iterations_);
   return r;
 }

@@ -37,6 +37,7 @@ class StructPcgSolver final : public LinearSolver {
   Vector b_, x_;
   bool set_up_ = false;
   int max_iterations_ = 0;
+  int cap_ = 0;  // the cap of the solve under way
   HYPRE_StructSolver pcg_ = nullptr, pfmg_ = nullptr;
   HYPRE_StructVector ones_ = nullptr;  // the null space of a singular system
   double rows_ = 0;
