@@ -35,6 +35,8 @@ bool Region::contains(double a, double b) const {
       }
       return inside;
     }
+    case Shape::kLumen:
+      return lumen && lumen(a, b);
   }
   return false;
 }

@@ -20,6 +20,7 @@
 /// tangential component between two cells of different conditions takes its lower cell's.
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -35,11 +36,15 @@ enum class BcType { kPeriodic, kNoSlip, kFreeSlip, kVelocity, kPressure };
 /// A part of a face in its two tangential coordinates (a, b): directions (y, z) on an x face,
 /// (x, z) on a y face, (x, y) on a z face.
 struct Region {
-  enum class Shape { kWhole, kDisc, kPolygon };
+  enum class Shape { kWhole, kDisc, kPolygon, kLumen };
   Shape shape = Shape::kWhole;
   std::array<double, 2> centre{};
   double radius = 0;
   std::vector<std::array<double, 2>> polygon;
+  /// kLumen (`region: lumen`): the opening of a rigid wall's lumen on the face, set once the
+  /// walls are read (resolve_lumen_regions); takes the face's two tangential coordinates.
+  std::function<bool(double, double)> lumen;
+  std::string path;  ///< where the scene gave it (for messages)
   bool contains(double a, double b) const;
 };
 
@@ -102,5 +107,16 @@ class BoundaryConditions {
 /// @throws InputError naming the key: an unknown type, a region off its face, an unpaired
 /// periodic face, a face left without a condition.
 BoundaryConditions read_boundaries(const Node& node, Grid& grid);
+
+/// The entries read_boundaries builds from, before they become BoundaryConditions: `region:
+/// lumen` is left to resolve_lumen_regions.
+std::array<std::vector<BoundaryEntry>, 6> read_boundary_entries(const Node& node, Grid& grid);
+
+/// Gives every `region: lumen` the opening, on its face, of the first of the lumens that meets
+/// that face at some cell centre (a rigid wall's: a lumen in a fluid-only scene is at rest).
+/// @throws InputError naming the entry when no lumen meets its face.
+void resolve_lumen_regions(
+    std::array<std::vector<BoundaryEntry>, 6>& faces, const Grid& grid,
+    const std::vector<std::function<bool(const std::array<double, 3>&)>>& lumens);
 
 }  // namespace urosim::fluid

@@ -2,19 +2,22 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "common/error.hpp"
 #include "fluid/effects/registry.hpp"
 #include "fluid/ib_verification.hpp"
 #include "fluid/verification.hpp"
+#include "fluid/wall_blocks.hpp"
 
 namespace urosim::fluid {
 
 namespace {
 
-// fluid.grid.blocks: {size: [bx, by, bz], active: [[i, j, k], ...]} or {size: [...], inside:
-// {lower: [x, y, z], upper: [x, y, z]}, margin: d}: the blocks whose cells meet the box grown by
-// the margin.
+// fluid.grid.blocks: {size: [bx, by, bz], active: [[i, j, k], ...]}, {size: [...], inside:
+// {lower: [x, y, z], upper: [x, y, z]}, margin: d} (the blocks whose cells meet the box grown by
+// the margin) or {size: [...], around_walls: true, margin: d} (derived from the walls once they
+// are read).
 BlockSpec read_blocks(const Node& n, const Grid& g) {
   BlockSpec b;
   const auto size = n.quantities("size", Dim::none, 3);
@@ -36,6 +39,12 @@ BlockSpec read_blocks(const Node& n, const Grid& g) {
       b.active.push_back(
           {static_cast<int>(idx[0]), static_cast<int>(idx[1]), static_cast<int>(idx[2])});
     }
+  } else if (n.has("around_walls")) {
+    UROSIM_CHECK(n.flag("around_walls", false), n.path_of("around_walls"),
+                 ": true or absent (give `active` or `inside` instead)");
+    b.around_walls = true;
+    b.margin = n.quantity("margin", Dim::length, 0.0);
+    UROSIM_CHECK(b.margin >= 0, n.path_of("margin"), ": must be >= 0 cm");
   } else if (auto inside = n.optional_child("inside")) {
     const auto lo = inside->quantities("lower", Dim::length, 3);
     const auto hi = inside->quantities("upper", Dim::length, 3);
@@ -56,8 +65,9 @@ BlockSpec read_blocks(const Node& n, const Grid& g) {
         }
   } else {
     throw InputError(cat(n.path(),
-                         ": give the blocks kept, `active: [[i, j, k], ...]`, or a box "
-                         "they meet, `inside: {lower: [...], upper: [...]}`"));
+                         ": give the blocks kept, `active: [[i, j, k], ...]`, a box "
+                         "they meet, `inside: {lower: [...], upper: [...]}`, or "
+                         "`around_walls: true`"));
   }
   n.done();
   return b;
@@ -88,7 +98,10 @@ std::array<double, 3> three(const std::vector<double>& v) {
 }
 
 // fluid.immersed_boundary (the forcing loop's options) and fluid.effects (the walls it holds).
-void read_immersed_boundary(const Node& fluid, FluidSetup& s) {
+// `loaded`: a boundary region puts a pressure on a lumen's opening, so the walls carry the
+// pressure difference between the lumen and the fluid around it.
+void read_immersed_boundary(const Node& fluid, FluidSetup& s, const std::filesystem::path& base_dir,
+                            bool loaded) {
   const std::optional<Node> ib = fluid.optional_child("immersed_boundary");
   const std::vector<Node> effects = fluid.list("effects");
   if (!ib && effects.empty()) return;
@@ -119,20 +132,24 @@ void read_immersed_boundary(const Node& fluid, FluidSetup& s) {
   const double h = std::min({s.grid.h(0), s.grid.h(1), s.grid.h(2)});
   for (const Node& item : effects) {
     const auto [name, node] = item.single_entry();
-    s.walls.push_back(make_wall_effect(name, node, s.grid, s.retraction * h));
+    s.walls.push_back(make_wall_effect(name, node, s.grid, s.retraction * h, base_dir));
   }
-  bool moving = false;
+  // auto: the CG where the walls' normal slip is what the loop is slow to remove (it takes
+  // about 1% an iteration): a wall that moves, or one that holds a pressure difference (the IB
+  // tube with 1 Ba on its lumen's opening: the loop at its cap of 100 with 66% slip; the CG 18
+  // iterations, README).
+  bool normal_load = loaded;
   for (const Wall& w : s.walls)
-    moving = moving || w.moves();
-  o.method = method == "auto" ? (moving && !o.single_pass ? IbMethod::kConjugateGradient
-                                                          : IbMethod::kMultiDirect)
+    normal_load = normal_load || w.moves();
+  o.method = method == "auto" ? (normal_load && !o.single_pass ? IbMethod::kConjugateGradient
+                                                               : IbMethod::kMultiDirect)
                               : ib_method(method);
   s.ib = o;
 }
 
 }  // namespace
 
-FluidSetup read_fluid_setup(const Node& root, int ranks) {
+FluidSetup read_fluid_setup(const Node& root, int ranks, const std::filesystem::path& base_dir) {
   FluidSetup s;
   const Node fluid = root.child("fluid");
   // Ranks: a count or a process grid [px, py, pz] (0 entries free).
@@ -169,10 +186,13 @@ FluidSetup read_fluid_setup(const Node& root, int ranks) {
   read_grid(grid, s.grid);
   if (auto blocks = grid.optional_child("blocks")) s.blocks = read_blocks(*blocks, s.grid);
   grid.done();
-  s.boundaries =
-      std::make_unique<BoundaryConditions>(read_boundaries(fluid.child("boundaries"), s.grid));
+  auto boundaries = read_boundary_entries(fluid.child("boundaries"), s.grid);
+  // The faster by measurement: PFMG on a whole box, BoomerAMG on a reduced domain's many boxes
+  // (the ureter at Domain 1, 854 blocks: 0.17 s a solve against PFMG's 2 s, README).
+  const std::string default_solver = s.blocks ? "boomeramg_pcg" : "pfmg_pcg";
+  s.step.method = solver_method(default_solver);
   if (auto ps = fluid.optional_child("pressure_solver")) {
-    s.step.method = solver_method(ps->choice("method", solver_method_names(), "pfmg_pcg"));
+    s.step.method = solver_method(ps->choice("method", solver_method_names(), default_solver));
     s.step.pressure.tolerance = ps->quantity("tolerance", Dim::none, 1e-8);
     s.step.pressure.max_iterations = static_cast<int>(ps->integer("max_iterations", 200));
     UROSIM_CHECK(s.step.pressure.tolerance > 0 && s.step.pressure.tolerance < 1,
@@ -201,7 +221,24 @@ FluidSetup read_fluid_setup(const Node& root, int ranks) {
     UROSIM_CHECK(s.step.viscous.max_iterations > 0, vs->path_of("max_iterations"), ": must be > 0");
     vs->done();
   }
-  read_immersed_boundary(fluid, s);
+  bool lumen_regions = false;
+  for (const auto& face : boundaries)
+    for (const auto& e : face)
+      lumen_regions = lumen_regions || e.region.shape == Region::Shape::kLumen;
+  read_immersed_boundary(fluid, s, base_dir, lumen_regions);
+  std::vector<std::function<bool(const std::array<double, 3>&)>> lumens;
+  for (const Wall& w : s.walls)
+    if (!w.moves())
+      lumens.push_back([shape = w.shape()](const std::array<double, 3>& x) {
+        return geometry::in_lumen(shape, x);
+      });
+  resolve_lumen_regions(boundaries, s.grid, lumens);
+  s.boundaries = std::make_unique<BoundaryConditions>(s.grid, std::move(boundaries));
+  if (s.blocks && s.blocks->around_walls) {
+    UROSIM_CHECK(s.ib, grid.path_of("blocks"), ": around_walls needs a wall under fluid.effects");
+    s.blocks->active = blocks_around_walls(s.grid, s.blocks->size, s.walls,
+                                           delta_ghosts(s.ib->kernel) + 1, s.blocks->margin);
+  }
   if (auto init = fluid.optional_child("initial")) {
     if (init->has("velocity")) {
       s.initial.kind = InitialCondition::Kind::kUniform;
@@ -273,10 +310,11 @@ FluidSetup read_fluid_setup(const Node& root, int ranks) {
   const std::vector<std::string> named =
       root.has("diagnostics") ? root.texts("diagnostics") : std::vector<std::string>{};
   for (const std::string& name : named) {
-    UROSIM_CHECK(is_verification(name) || is_ib_verification(name), "diagnostics: '", name,
+    const bool lumen = name == "lumen_flow";
+    UROSIM_CHECK(is_verification(name) || is_ib_verification(name) || lumen, "diagnostics: '", name,
                  "' is not a fluid diagnostic; accepted: ", verification_names(), ", ",
-                 ib_verification_names());
-    UROSIM_CHECK(!is_ib_verification(name) || s.ib, "diagnostics: ", name,
+                 ib_verification_names(), ", lumen_flow");
+    UROSIM_CHECK(!(is_ib_verification(name) || lumen) || s.ib, "diagnostics: ", name,
                  " needs a wall under fluid.effects");
     s.verifications.push_back(name);
   }

@@ -42,6 +42,10 @@ struct FlowPlane {
 struct BlockSpec {
   std::array<int, 3> size{};
   std::vector<std::array<int, 3>> active;
+  /// `around_walls`: the active blocks derived from the walls (reduced_domain.hpp), `margin`
+  /// beyond every kernel's support.
+  bool around_walls = false;
+  double margin = 0;
 };
 
 struct FluidSetup {
@@ -77,6 +81,8 @@ struct FluidSetup {
 
 /// @param ranks  the size of the fluid's communicator (fluid.ranks must agree with it)
 /// @throws InputError naming the key for anything out of range or unknown.
-FluidSetup read_fluid_setup(const Node& root, int ranks);
+/// @param base_dir  the scene's folder, where its relative files are read from
+FluidSetup read_fluid_setup(const Node& root, int ranks,
+                            const std::filesystem::path& base_dir = {});
 
 }  // namespace urosim::fluid

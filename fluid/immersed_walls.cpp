@@ -22,7 +22,38 @@ ImmersedWalls::ImmersedWalls(NavierStokes& ns, IbOptions options, std::vector<Wa
     build_lumen_force(ns.state().time);
     ib_.set_body_forcing(&lumen_force_);
   }
+  // The drag outside the lumens of the walls that name one (at rest: built once), from its
+  // offset beyond the wall on (in the largest cell size across the wall's axis).
+  bool drag = false;
+  for (const Wall& w : walls_)
+    drag = drag || w.outside_relaxation() > 0;
+  if (drag) {
+    const Grid& g = ns.grid();
+    for (int c = 0; c < 3; ++c) {
+      damping_[c] = PatchField(centred_boxes(ns.decomposition(), face_centring(c)), 0);
+      for (std::size_t q = 0; q < damping_[c].size(); ++q)
+        for_each_cell(damping_[c][q].box(), [&](int i, int j, int k) {
+          std::array<double, 3> x{g.centre(0, i), g.centre(1, j), g.centre(2, k)};
+          x[c] = g.face(c, std::array<int, 3>{i, j, k}[c]);
+          double rate = 0;
+          for (const Wall& w : walls_) {
+            if (w.outside_relaxation() == 0) continue;
+            double across = 0;
+            for (int d = 0; d < 3; ++d)
+              if (d != w.along()) across = std::max(across, g.h(d));
+            if (!w.in_lumen(x, 0.0, w.outside_offset() * across))
+              rate = std::max(rate, 1.0 / w.outside_relaxation());
+          }
+          damping_[c][q](i, j, k) = rate;
+        });
+    }
+    ns.set_damping(&damping_);
+  }
   place(ns.state().time);
+}
+
+ImmersedWalls::~ImmersedWalls() {
+  ns_.set_damping(nullptr);
 }
 
 void ImmersedWalls::place(double t) {

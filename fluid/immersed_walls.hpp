@@ -22,12 +22,16 @@ class ImmersedWalls {
   /// @throws InputError when a point lies outside the fluid's cells (outside the box, or in a
   ///   removed block), naming the wall and the point.
   ImmersedWalls(NavierStokes& ns, IbOptions options, std::vector<Wall> walls);
+  ~ImmersedWalls();
+  ImmersedWalls(const ImmersedWalls&) = delete;
+  ImmersedWalls& operator=(const ImmersedWalls&) = delete;
 
   /// One fluid step to t + dt with the walls where they are at t + dt and moving at their
   /// velocity then (V^(n+1) of Eq 2.50). Collective.
   IbStepResult step(double dt);
 
   const std::vector<Wall>& walls() const { return walls_; }
+  const IbTransfer& transfer() const { return ib_.transfer(); }
   long points() const;            ///< over all walls
   double max_wall_speed() const;  ///< cm/s over the run
 
@@ -61,6 +65,7 @@ class ImmersedWalls {
   std::vector<int> owner_;  // per global point: the rank that held it last step (-1: none)
   bool moving_ = false, lumen_forced_ = false;
   std::array<PatchField, 3> lumen_force_;  // cm/s2; allocated only when a wall has one
+  std::array<PatchField, 3> damping_;      // 1/s outside the lumens; only with a drag
 };
 
 }  // namespace urosim::fluid

@@ -28,6 +28,7 @@
 #include "fluid/grid_writer.hpp"
 #include "fluid/ib_verification.hpp"
 #include "fluid/immersed_walls.hpp"
+#include "fluid/lumen_diagnostics.hpp"
 #include "fluid/verification.hpp"
 
 namespace fs = std::filesystem;
@@ -217,7 +218,7 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
   root.has("scene");
   root.has("coupling");
   root.has("solid");
-  FluidSetup s = read_fluid_setup(root, size);
+  FluidSetup s = read_fluid_setup(root, size, scene.file().parent_path());
   if (auto o = root.optional_child("output")) {
     o->has("dir");
     o->done();
@@ -299,10 +300,17 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
   for (const auto& p : s.probes)
     for (const char* q : {"_u", "_v", "_w", "_p"})
       probe_columns.push_back(p.name + q);
-  std::unique_ptr<CsvWriter> series, probes;
+  std::unique_ptr<CsvWriter> series, probes, lumen_csv;
+  // The lumen's urodynamics (diagnostics: [lumen_flow]), in lumen.csv at every series row.
+  std::unique_ptr<LumenDiagnostics> lumen;
+  if (std::find(s.verifications.begin(), s.verifications.end(), "lumen_flow") !=
+      s.verifications.end())
+    lumen = std::make_unique<LumenDiagnostics>(*walls);
   if (leader) {
     series = std::make_unique<CsvWriter>(out / "series.csv", columns);
     if (!s.probes.empty()) probes = std::make_unique<CsvWriter>(out / "probes.csv", probe_columns);
+    if (lumen)
+      lumen_csv = std::make_unique<CsvWriter>(out / "lumen.csv", LumenDiagnostics::columns());
   }
   const double series_every = s.series_every > 0 ? s.series_every : s.end_time / 200;
   double next_series = ns.state().time, next_fields = ns.state().time + s.fields_every,
@@ -324,6 +332,10 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
         prow.insert(prow.end(), v.begin(), v.end());
       }
       if (probes) probes->row(prow);
+    }
+    if (lumen) {
+      const auto f = lumen->record(ns);
+      if (lumen_csv) lumen_csv->row(LumenDiagnostics::row(f));
     }
   };
   write_fields();
@@ -496,8 +508,11 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
     figures.slip = walls->max_slip();
     ib_stats.report(*walls, s, summary);
   }
+  if (lumen) lumen->report(ns, summary, leader ? out / "lumen_sections.csv" : fs::path());
   for (const auto& name : s.verifications)
-    if (is_ib_verification(name))
+    if (name == "lumen_flow")
+      continue;
+    else if (is_ib_verification(name))
       verify_ib(name, *walls, ns, s, figures, summary);
     else
       verify(name, ns, s, summary);

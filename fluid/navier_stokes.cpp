@@ -221,6 +221,15 @@ void NavierStokes::predict(double dt) {
     for (int c = 0; c < 3; ++c)
       viscous_solve(c, dt);
   const double t2 = wall_now();
+  if (damping_)
+    for (int c = 0; c < 3; ++c)
+      for (std::size_t q = 0; q < state_.u[c].size(); ++q) {
+        CellField& u = state_.u[c][q];
+        const CellField& k = (*damping_)[c][q];
+        for_each_cell(k.box(), [&](int i, int j, int l) {
+          if (k(i, j, l) > 0) u(i, j, l) /= 1 + dt * k(i, j, l);
+        });
+      }
   bc_.set_fixed(state_.u, dec_);
   timers_.add("predict", t1 - t0 + wall_now() - t2);
   timers_.add("viscous_solve", t2 - t1);

@@ -94,6 +94,10 @@ class NavierStokes {
   /// goes here, inside the Crank-Nicolson solve: added after it, its steady state would carry an
   /// error nu dt / 2 Lap f, of the order of nu dt / h^2 next to a wall.
   void set_forcing(const std::array<PatchField, 3>* f) { forcing_ = f; }
+  /// A drag -k u per unit mass (k >= 0 in 1/s, each component on its own faces), implicit in
+  /// every predict() from now on: u* /= 1 + dt k (Brinkman penalisation: Angot, Bruneau & Fabrie
+  /// 1999; k dt >> 1 holds the fluid there at rest, whatever dt). null: none.
+  void set_damping(const std::array<PatchField, 3>* k) { damping_ = k; }
   /// Solves p^n, corrects u* to u^(n+1), fills the boundaries and advances time and step.
   SolveResult project();
   /// project() in two: the pressure (or, under Crank-Nicolson, its increment) from div u as it
@@ -145,6 +149,7 @@ class NavierStokes {
   Timers timers_;
   double dt_ = 0, beta_ = 1;
   double boundary_rate_ = 0;
+  const std::array<PatchField, 3>* damping_ = nullptr;
   const std::array<PatchField, 3>* forcing_ =
       nullptr;  // the largest |v_d| / h_d of a wall or an inflow, 1/s
 };

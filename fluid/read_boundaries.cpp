@@ -40,6 +40,14 @@ std::array<double, 2> on_face(const std::vector<double>& x, int f, const Grid& g
 
 Region read_region(const Node& n, int f, const Grid& g) {
   Region r;
+  r.path = n.path();
+  if (n.raw().IsScalar()) {
+    UROSIM_CHECK(n.raw().Scalar() == "lumen", n.path(), ": '", n.raw().Scalar(),
+                 "' is not a region; accepted: lumen, {disc: {centre: [x, y, z], radius: r}} or "
+                 "{polygon: [[x, y, z], ...]}");
+    r.shape = Region::Shape::kLumen;
+    return r;
+  }
   if (auto disc = n.optional_child("disc")) {
     r.shape = Region::Shape::kDisc;
     r.radius = disc->quantity("radius", Dim::length);
@@ -60,7 +68,7 @@ Region read_region(const Node& n, int f, const Grid& g) {
     }
   } else {
     throw InputError(cat(n.path(),
-                         ": expected {disc: {centre: [x, y, z], radius: r}} or "
+                         ": expected lumen, {disc: {centre: [x, y, z], radius: r}} or "
                          "{polygon: [[x, y, z], ...]}"));
   }
   n.done();
@@ -121,9 +129,10 @@ BoundaryEntry read_entry(const YAML::Node& y, const std::string& path, int f, co
   if (n.has("region")) {
     UROSIM_CHECK(with_region, n.path_of("region"),
                  ": the last entry of a face is the rest of it and has no region");
-    e.region = read_region(n.child("region"), f, g);
-    UROSIM_CHECK(!(e.parabolic && e.region.shape == Region::Shape::kPolygon), n.path_of("profile"),
-                 ": a parabolic profile needs the whole face or a disc");
+    e.region = read_region(Node(n.raw()["region"], n.path_of("region")), f, g);
+    UROSIM_CHECK(!(e.parabolic && (e.region.shape == Region::Shape::kPolygon ||
+                                   e.region.shape == Region::Shape::kLumen)),
+                 n.path_of("profile"), ": a parabolic profile needs the whole face or a disc");
   }
   n.done();
   return e;
@@ -132,6 +141,47 @@ BoundaryEntry read_entry(const YAML::Node& y, const std::string& path, int f, co
 }  // namespace
 
 BoundaryConditions read_boundaries(const Node& node, Grid& grid) {
+  auto faces = read_boundary_entries(node, grid);
+  for (const auto& face : faces)
+    for (const auto& e : face)
+      UROSIM_CHECK(e.region.shape != Region::Shape::kLumen, e.region.path,
+                   ": region: lumen needs a wall with a lumen under fluid.effects");
+  return BoundaryConditions(grid, std::move(faces));
+}
+
+void resolve_lumen_regions(
+    std::array<std::vector<BoundaryEntry>, 6>& faces, const Grid& g,
+    const std::vector<std::function<bool(const std::array<double, 3>&)>>& lumens) {
+  for (int f = 0; f < 6; ++f)
+    for (auto& e : faces[f]) {
+      if (e.region.shape != Region::Shape::kLumen) continue;
+      const int d = f / 2;
+      const auto t = tangential(d);
+      const double plane = f % 2 == 0 ? g.lower[d] : g.upper[d];
+      for (const auto& in : lumens) {
+        auto on_face = [in, d, t, plane](double a, double b) {
+          std::array<double, 3> x{};
+          x[d] = plane;
+          x[t[0]] = a;
+          x[t[1]] = b;
+          return in(x);
+        };
+        bool meets = false;
+        for (int j = 0; j < g.cells[t[1]] && !meets; ++j)
+          for (int i = 0; i < g.cells[t[0]] && !meets; ++i)
+            meets = on_face(g.centre(t[0], i), g.centre(t[1], j));
+        if (!meets) continue;
+        e.region.lumen = on_face;
+        break;
+      }
+      UROSIM_CHECK(e.region.lumen, e.region.path, ": no rigid wall's lumen meets the face ",
+                   kFaces[f],
+                   " at a cell centre; accepted: a lumen that opens on it (a rigid_wall tube, duct "
+                   "or ureter reaching the face)");
+    }
+}
+
+std::array<std::vector<BoundaryEntry>, 6> read_boundary_entries(const Node& node, Grid& grid) {
   std::array<std::vector<BoundaryEntry>, 6> faces;
   const YAML::Node others = node.has("others") ? node.raw()["others"] : YAML::Node();
   for (int f = 0; f < 6; ++f) {
@@ -164,7 +214,7 @@ BoundaryConditions read_boundaries(const Node& node, Grid& grid) {
     grid.periodic[d] = lo;
   }
   node.done();
-  return BoundaryConditions(grid, std::move(faces));
+  return faces;
 }
 
 }  // namespace urosim::fluid

@@ -1,6 +1,7 @@
 #include "common/geometry/wall_shapes.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 
 #include "common/error.hpp"
@@ -10,7 +11,7 @@ namespace {
 
 using Vec3 = Eigen::Vector3d;
 
-const std::vector<std::string> kNames{"tube", "duct", "channel", "cylinder", "sphere"};
+const std::vector<std::string> kNames{"tube", "duct", "channel", "cylinder", "sphere", "ureter"};
 
 // The two directions across `axis`, in cyclic order (so that e_a x e_b = e_axis).
 std::array<int, 2> across(int axis) {
@@ -166,7 +167,8 @@ std::vector<std::string> wall_shape_names() {
 WallShape::Kind wall_shape_kind(const std::string& name) {
   for (std::size_t k = 0; k < kNames.size(); ++k)
     if (kNames[k] == name) return static_cast<WallShape::Kind>(k);
-  throw InputError(cat("wall shape '", name, "': accepted: tube, duct, channel, cylinder, sphere"));
+  throw InputError(
+      cat("wall shape '", name, "': accepted: tube, duct, channel, cylinder, sphere, ureter"));
 }
 
 WallSurface make_wall(const WallShape& s, double h) {
@@ -174,6 +176,16 @@ WallSurface make_wall(const WallShape& s, double h) {
   UROSIM_CHECK(s.radius > 0, "wall: the radius (half side, half gap) ", s.radius,
                " cm must be > 0");
   using K = WallShape::Kind;
+  if (s.kind == K::kUreter) {
+    UROSIM_CHECK(s.lumen, "wall: a ureter shape without its lumen");
+    if (s.cell[0] > 0) {
+      // A finer spacing than the cells (h below the smallest) scales every axis alike.
+      const double smallest = std::min({s.cell[0], s.cell[1], s.cell[2]});
+      return s.lumen->surface(std::array<double, 3>{
+          s.cell[0] * h / smallest, s.cell[1] * h / smallest, s.cell[2] * h / smallest});
+    }
+    return s.lumen->surface(h);
+  }
   if (s.kind != K::kSphere && s.kind != K::kChannel)
     UROSIM_CHECK(s.box[s.axis][1] > s.box[s.axis][0], "wall: the span along the axis, ",
                  s.box[s.axis][0], " to ", s.box[s.axis][1], " cm, is empty");
@@ -194,6 +206,8 @@ WallSurface make_wall(const WallShape& s, double h) {
     case K::kSphere:
       w = sphere(s, h);
       break;
+    case K::kUreter:
+      break;
   }
   // The moves onto the surface changed the areas: their sum again.
   double total = 0;
@@ -203,16 +217,19 @@ WallSurface make_wall(const WallShape& s, double h) {
   return w;
 }
 
-bool in_lumen(const WallShape& s, const std::array<double, 3>& x) {
+bool in_lumen(const WallShape& s, const std::array<double, 3>& x, double grow) {
   const auto [a, b] = across(s.axis);
   const double da = x[a] - s.centre[a], db = x[b] - s.centre[b];
+  const bool within = x[s.axis] >= s.box[s.axis][0] && x[s.axis] <= s.box[s.axis][1];
   switch (s.kind) {
     case WallShape::Kind::kTube:
-      return da * da + db * db < s.radius * s.radius;
+      return within && da * da + db * db < (s.radius + grow) * (s.radius + grow);
     case WallShape::Kind::kDuct:
-      return std::abs(da) < s.radius && std::abs(db) < s.radius;
+      return within && std::abs(da) < s.radius + grow && std::abs(db) < s.radius + grow;
     case WallShape::Kind::kChannel:
-      return std::abs(x[s.axis] - s.centre[s.axis]) < s.radius;
+      return std::abs(x[s.axis] - s.centre[s.axis]) < s.radius + grow;
+    case WallShape::Kind::kUreter:
+      return s.lumen->contains(x, grow);
     default:
       return false;
   }

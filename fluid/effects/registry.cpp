@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "common/error.hpp"
 
@@ -59,24 +60,69 @@ std::array<double, 3> read_lumen_force(const Node& n, const geometry::WallShape&
   return {f[0], f[1], f[2]};
 }
 
-Wall rigid_wall(const Node& n, const Grid& g, double retraction) {
+// shape: ureter: the lumen swept along the centre line (common/geometry/swept_lumen.hpp), its
+// axis the direction the line mostly runs (its flow-rate cuts are normal to it).
+geometry::WallShape read_ureter(const Node& n, const std::filesystem::path& base_dir) {
+  geometry::WallShape s;
+  s.kind = geometry::WallShape::Kind::kUreter;
+  auto lumen =
+      std::make_shared<geometry::SweptLumen>(geometry::SweptLumen::from_scene(n, base_dir));
+  const auto a = lumen->centre(lumen->segment()[0]), b = lumen->centre(lumen->segment()[1]);
+  s.axis = 0;
+  for (int d = 1; d < 3; ++d)
+    if (std::abs(b[d] - a[d]) > std::abs(b[s.axis] - a[s.axis])) s.axis = d;
+  s.centre = a;
+  s.radius = lumen->max_radius();
+  s.lumen = std::move(lumen);
+  return s;
+}
+
+// outside_drag: {relaxation_time: 1e-6 s, offset: 0}: a drag on the fluid outside the lumen
+// (wall.hpp), from `offset` cells beyond the wall.
+void read_outside_drag(const Node& n, const geometry::WallShape& s, Wall& w) {
+  const auto drag = n.optional_child("outside_drag");
+  if (!drag) return;
   using K = geometry::WallShape::Kind;
-  geometry::WallShape s = read_shape(n, g, geometry::wall_shape_names());
-  switch (s.kind) {
-    case K::kDuct:
-      s.radius = 0.5 * n.quantity("side", Dim::length);
-      break;
-    case K::kChannel:
-      s.radius = 0.5 * n.quantity("gap", Dim::length);
-      break;
-    default:
-      s.radius = n.quantity("radius", Dim::length);
+  UROSIM_CHECK(s.kind != K::kCylinder && s.kind != K::kSphere, n.path_of("outside_drag"),
+               ": a cylinder or a sphere encloses no lumen");
+  const double tau = drag->quantity("relaxation_time", Dim::time);
+  UROSIM_CHECK(tau > 0, drag->path_of("relaxation_time"), ": ", tau,
+               " s must be > 0 (1e-6 s holds the fluid at rest for any fluid step above it)");
+  const double offset = drag->quantity("offset", Dim::none, 0.0);
+  UROSIM_CHECK(offset >= 0, drag->path_of("offset"), ": ", offset,
+               " must be >= 0 (cells beyond the wall)");
+  drag->done();
+  w.set_outside_drag(tau, offset);
+}
+
+Wall rigid_wall(const Node& n, const Grid& g, double retraction,
+                const std::filesystem::path& base_dir) {
+  using K = geometry::WallShape::Kind;
+  geometry::WallShape s;
+  if (n.has("shape") && n.text("shape") == "ureter") {
+    s = read_ureter(n, base_dir);
+    s.cell = g.spacing();
+    n.choice("shape", geometry::wall_shape_names());
+  } else {
+    s = read_shape(n, g, geometry::wall_shape_names());
+    switch (s.kind) {
+      case K::kDuct:
+        s.radius = 0.5 * n.quantity("side", Dim::length);
+        break;
+      case K::kChannel:
+        s.radius = 0.5 * n.quantity("gap", Dim::length);
+        break;
+      default:
+        s.radius = n.quantity("radius", Dim::length);
+    }
+    UROSIM_CHECK(s.radius > 0, n.path(), ": the wall's size must be > 0 cm");
   }
-  UROSIM_CHECK(s.radius > 0, n.path(), ": the wall's size must be > 0 cm");
   const double spacing = read_spacing(n, g);
   const auto force = read_lumen_force(n, s);
+  Wall w("rigid_wall", s, spacing, retraction, nullptr, s.axis, force);
+  read_outside_drag(n, s, w);
   n.done();
-  return Wall("rigid_wall", s, spacing, retraction, nullptr, s.axis, force);
+  return w;
 }
 
 Wall prescribed_wall(const Node& n, const Grid& g, double retraction) {
@@ -128,8 +174,8 @@ std::vector<std::string> fluid_effect_names() {
 }
 
 Wall make_wall_effect(const std::string& name, const Node& node, const Grid& grid,
-                      double retraction) {
-  if (name == "rigid_wall") return rigid_wall(node, grid, retraction);
+                      double retraction, const std::filesystem::path& base_dir) {
+  if (name == "rigid_wall") return rigid_wall(node, grid, retraction, base_dir);
   if (name == "prescribed_wall") return prescribed_wall(node, grid, retraction);
   throw InputError(cat(node.path(), ": unknown fluid effect '", name,
                        "'; accepted: rigid_wall, prescribed_wall"));

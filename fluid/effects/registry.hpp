@@ -1,6 +1,7 @@
 #pragma once
 /// The fluid's one explicit table of effects (STYLE rule 2): name -> factory. An effect the
 /// scene does not name under fluid.effects is never built: no points, no forcing loop.
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -17,7 +18,9 @@ std::vector<std::string> fluid_effect_names();
 /// completely.
 /// @param retraction  the global retraction (cm), fluid.immersed_boundary's
 /// @throws InputError naming the key for an unknown name, a bad key, a spacing above the cell.
+/// @param base_dir    the scene's folder: relative files (a ureter's centre line) are read
+///                    from it
 Wall make_wall_effect(const std::string& name, const Node& node, const Grid& grid,
-                      double retraction);
+                      double retraction, const std::filesystem::path& base_dir = {});
 
 }  // namespace urosim::fluid

@@ -54,11 +54,11 @@ void Wall::place(double t, WallState& out) const {
   }
 }
 
-bool Wall::in_lumen(const std::array<double, 3>& x, double t) const {
-  if (!law_) return geometry::in_lumen(shape_, x);
+bool Wall::in_lumen(const std::array<double, 3>& x, double t, double grow) const {
+  if (!law_) return geometry::in_lumen(shape_, x, grow);
   geometry::WallShape now = shape_;
   now.radius = law_->radius(x[along_], t);
-  return geometry::in_lumen(now, x);
+  return geometry::in_lumen(now, x, grow);
 }
 
 double Wall::max_speed() const {

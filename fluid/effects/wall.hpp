@@ -48,16 +48,34 @@ class Wall {
   const std::string& label() const { return label_; }
   const geometry::WallShape& shape() const { return shape_; }
   const geometry::IbPointStats& stats() const { return surface_.points.stats; }
+  /// The reference points (at the law's largest radius for a moving wall), before the
+  /// retraction.
+  const geometry::WallSurface& reference() const { return surface_; }
   long size() const { return surface_.points.size(); }
   bool moves() const { return law_ != nullptr; }
   const geometry::WallLaw* law() const { return law_.get(); }
   int along() const { return along_; }
   const std::array<double, 3>& lumen_force() const { return lumen_force_; }
+  /// The relaxation time (s) of a drag on the fluid outside this wall's lumen, which stands for
+  /// the wall's tissue there (the fluid box covers it); 0: none. A wall of IB points leaks: a
+  /// normal slip a fraction eps of the lumen's speed passes 2 L / r eps of its flow through a
+  /// lumen of length L and radius r (650 eps for the ureter), and the fluid around, at rest or
+  /// not, is a parallel path of far lower resistance. The drag closes it.
+  /// It starts `outside_offset()` cells beyond the wall (across its axis): 0 closes the bypass
+  /// best and shifts the wall inward (the kernel's outer half is held); 3 keeps the IB's own
+  /// wall and leaves a shell that still carries a bypass (README).
+  double outside_relaxation() const { return outside_relaxation_; }
+  double outside_offset() const { return outside_offset_; }
+  void set_outside_drag(double tau, double offset_cells) {
+    outside_relaxation_ = tau;
+    outside_offset_ = offset_cells;
+  }
 
   /// Positions, velocities, normals and areas at time t.
   void place(double t, WallState& out) const;
-  /// In the fluid the wall encloses at time t (geometry::in_lumen for a wall at rest).
-  bool in_lumen(const std::array<double, 3>& x, double t) const;
+  /// In the fluid the wall encloses at time t (geometry::in_lumen for a wall at rest), the lumen
+  /// widened by `grow` (cm) across its axis.
+  bool in_lumen(const std::array<double, 3>& x, double t, double grow = 0) const;
   /// The fastest point over the run (cm/s): 0 at rest.
   double max_speed() const;
 
@@ -69,6 +87,7 @@ class Wall {
   std::unique_ptr<geometry::WallLaw> law_;
   int along_;
   std::array<double, 3> lumen_force_;
+  double outside_relaxation_ = 0, outside_offset_ = 0;
 };
 
 }  // namespace urosim::fluid

@@ -1,0 +1,268 @@
+#include "fluid/lumen_diagnostics.hpp"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "common/error.hpp"
+#include "common/field_writer.hpp"
+#include "fluid/derived_fields.hpp"
+
+namespace urosim::fluid {
+
+namespace {
+
+using Kind = geometry::WallShape::Kind;
+
+bool encloses(const Wall& w) {
+  const Kind k = w.shape().kind;
+  return k == Kind::kTube || k == Kind::kDuct || k == Kind::kChannel || k == Kind::kUreter;
+}
+
+// The first of the largest values over the ranks, and the position that comes with it.
+std::pair<double, double> max_at(double value, double at, MPI_Comm comm) {
+  struct {
+    double value;
+    int rank;
+  } mine{value, 0}, best{};
+  MPI_Comm_rank(comm, &mine.rank);
+  MPI_Allreduce(&mine, &best, 1, MPI_DOUBLE_INT, MPI_MAXLOC, comm);
+  MPI_Bcast(&at, 1, MPI_DOUBLE, best.rank, comm);
+  return {best.value, at};
+}
+
+}  // namespace
+
+LumenDiagnostics::LumenDiagnostics(const ImmersedWalls& walls) : walls_(walls) {
+  for (std::size_t w = 0; w < walls.walls().size() && wall_ < 0; ++w)
+    if (encloses(walls.walls()[w])) wall_ = static_cast<int>(w);
+  UROSIM_CHECK(wall_ >= 0,
+               "diagnostics: lumen_flow needs a wall that encloses a lumen (a tube, "
+               "duct, channel or ureter under fluid.effects)");
+  const Wall& w = walls.walls()[wall_];
+  const Grid& g = walls.transfer().grid();
+  const double h = std::min({g.h(0), g.h(1), g.h(2)});
+  if (w.shape().kind == Kind::kUreter) {
+    const auto& lumen = *w.shape().lumen;
+    range_ = lumen.segment();
+    const int n = std::max(2, static_cast<int>(std::ceil((range_[1] - range_[0]) / h)) + 1);
+    for (int k = 0; k < n; ++k) {
+      const double s = range_[0] + (range_[1] - range_[0]) * k / (n - 1);
+      line_.push_back(lumen.centre(s));
+      line_axial_.push_back(s);
+    }
+    return;
+  }
+  const int a = w.along();
+  range_ = w.shape().kind == Kind::kChannel
+               ? std::array<double, 2>{g.lower[a], g.upper[a]}
+               : std::array<double, 2>{std::max(g.lower[a], w.shape().box[a][0]),
+                                       std::min(g.upper[a], w.shape().box[a][1])};
+  const int n = std::max(2, static_cast<int>(std::ceil((range_[1] - range_[0]) / h)) + 1);
+  for (int k = 0; k < n; ++k) {
+    std::array<double, 3> x = w.shape().centre;
+    if (w.shape().kind == Kind::kChannel) {
+      // The middle plane's line through the box's middle across.
+      for (int d = 0; d < 3; ++d)
+        if (d != a && d != w.shape().axis) x[d] = 0.5 * (g.lower[d] + g.upper[d]);
+    }
+    // Periodic ends are one point: stop short of the upper one.
+    const double f = g.periodic[a] ? static_cast<double>(k) / n : static_cast<double>(k) / (n - 1);
+    x[a] = range_[0] + (range_[1] - range_[0]) * f;
+    line_.push_back(x);
+    line_axial_.push_back(x[a]);
+  }
+}
+
+std::optional<LumenDiagnostics::Place> LumenDiagnostics::place(const std::array<double, 3>& x,
+                                                               double t) const {
+  const Wall& w = walls_.walls()[wall_];
+  if (w.shape().kind == Kind::kUreter) {
+    const auto s = w.shape().lumen->arc_length_of(x);
+    if (!s) return std::nullopt;
+    const Eigen::Vector3d tangent = w.shape().lumen->line().tangent(*s);
+    return Place{*s, {tangent[0], tangent[1], tangent[2]}};
+  }
+  if (!w.in_lumen(x, t)) return std::nullopt;
+  Place p{x[w.along()], {0, 0, 0}};
+  p.tangent[w.along()] = 1;
+  return p;
+}
+
+LumenFigures LumenDiagnostics::measure(NavierStokes& ns) const {
+  ns.apply_boundaries();
+  const Grid& g = ns.grid();
+  const MPI_Comm comm = ns.decomposition().comm();
+  const IbTransfer& transfer = walls_.transfer();
+  LumenFigures f;
+  f.time = ns.state().time;
+
+  // The centre line: each rank interpolates the points its cells hold.
+  std::vector<IbPoint> mine;
+  std::vector<double> axial;
+  for (std::size_t k = 0; k < line_.size(); ++k)
+    if (transfer.patch_of(line_[k]) >= 0) {
+      mine.push_back({line_[k], 0.0});
+      axial.push_back(line_axial_[k]);
+    }
+  std::vector<std::array<double, 3>> u(mine.size());
+  transfer.interpolate(ns.state().u, mine, u);
+  double top = -1, top_at = 0;
+  for (std::size_t k = 0; k < mine.size(); ++k) {
+    const double speed = std::hypot(u[k][0], u[k][1], u[k][2]);
+    if (speed > top) {
+      top = speed;
+      top_at = axial[k];
+    }
+  }
+  std::tie(f.centre_line_max_velocity, f.centre_line_max_at) = max_at(top, top_at, comm);
+  // Eq 6.3 on the line: the face gradients interpolated as the velocity is (a lumen cell's own
+  // central difference would reach across the wall, where the pressure jumps).
+  std::vector<std::array<double, 3>> grad(mine.size());
+  transfer.interpolate_gradient(ns.state().p, mine, grad);
+  double grad_max = -1, grad_at = 0;
+  for (std::size_t k = 0; k < mine.size(); ++k) {
+    const double m = std::hypot(grad[k][0], grad[k][1], grad[k][2]);  // Eq 6.3
+    if (m > grad_max) {
+      grad_max = m;
+      grad_at = axial[k];
+    }
+  }
+  std::tie(f.pressure_gradient_max, f.pressure_gradient_max_at) = max_at(grad_max, grad_at, comm);
+  f.bolus_velocity_eq_6_2 = 0.5 * f.centre_line_max_velocity;  // Eq 6.2
+
+  // The lumen's cells, in sections along the axis: each cell shares its volume between the two
+  // nearest section centres by its distance to them (cloud in cell), so a section counts the
+  // same volume whatever the cells' tilt to it (a box count on a curved lumen aliases: 1 or 2
+  // layers of cells a section, the flux off by 2x).
+  const double width = 2 * std::max({g.h(0), g.h(1), g.h(2)});
+  const int slabs = std::max(1, static_cast<int>(std::ceil((range_[1] - range_[0]) / width)));
+  const auto slab_of = [&](double a) {
+    return std::clamp(static_cast<int>((a - range_[0]) / width), 0, slabs - 1);
+  };
+  // Per section: volume, axial flux x thickness, backward flux x thickness.
+  std::vector<double> sums(3 * static_cast<std::size_t>(slabs), 0.0);
+  double reflux[2] = {0, 0};  // volume, axial moment
+  double back_speed = 0;
+  const double volume = g.cell_volume(), t = ns.state().time;
+  const auto& p = ns.state().p;
+  for (std::size_t q = 0; q < p.size(); ++q)
+    for_each_cell(p[q].box(), [&](int i, int j, int k) {
+      const std::array<double, 3> x{g.centre(0, i), g.centre(1, j), g.centre(2, k)};
+      const auto at = place(x, t);
+      if (!at) return;
+      const auto v = cell_velocity(ns, q, i, j, k);
+      const double ua = v[0] * at->tangent[0] + v[1] * at->tangent[1] + v[2] * at->tangent[2];
+      const double r = std::clamp((at->axial - range_[0]) / width - 0.5, 0.0, slabs - 1.0);
+      const int s0 = std::min(static_cast<int>(r), slabs - 1), s1 = std::min(s0 + 1, slabs - 1);
+      const double w1 = r - s0, w0 = 1 - w1;
+      for (const auto& [s, w] : {std::pair{s0, w0}, std::pair{s1, w1}}) {
+        sums[3 * s] += w * volume;
+        sums[3 * s + 1] += w * ua * volume;
+        if (ua < 0) sums[3 * s + 2] -= w * ua * volume;
+      }
+      if (ua < 0) {
+        reflux[0] += volume;
+        reflux[1] += at->axial * volume;
+        back_speed = std::max(back_speed, -ua);
+      }
+    });
+  std::vector<double> all(sums.size());
+  MPI_Allreduce(sums.data(), all.data(), static_cast<int>(sums.size()), MPI_DOUBLE, MPI_SUM, comm);
+  double reflux_all[2];
+  MPI_Allreduce(reflux, reflux_all, 2, MPI_DOUBLE, MPI_SUM, comm);
+  MPI_Allreduce(&back_speed, &f.reflux_max_speed, 1, MPI_DOUBLE, MPI_MAX, comm);
+  f.pressure_gradient_max = std::max(f.pressure_gradient_max, 0.0);
+  f.reflux_volume = reflux_all[0];
+  f.reflux_centroid = reflux_all[0] > 0 ? reflux_all[1] / reflux_all[0] : 0.0;
+  const int at_max = slab_of(f.centre_line_max_at);
+  if (all[3 * at_max] > 0) f.bolus_velocity_section_mean = all[3 * at_max + 1] / all[3 * at_max];
+  f.flow_rate_middle = all[3 * slab_of(0.5 * (range_[0] + range_[1])) + 1] / width;
+  // The flow along the lumen, away from the openings' truncated kernels (3 slabs each end): in
+  // steady flow it is one value, unless the wall leaks.
+  const int skip = ns.grid().periodic[walls_.walls()[wall_].along()] ? 0 : 3;
+  f.flow_rate_min = std::numeric_limits<double>::infinity();
+  f.flow_rate_max = -f.flow_rate_min;
+  for (int s = skip; s < slabs - skip; ++s) {
+    f.flow_rate_min = std::min(f.flow_rate_min, all[3 * s + 1] / width);
+    f.flow_rate_max = std::max(f.flow_rate_max, all[3 * s + 1] / width);
+  }
+  if (f.flow_rate_min > f.flow_rate_max) f.flow_rate_min = f.flow_rate_max = f.flow_rate_middle;
+  for (int s = 0; s < slabs; ++s) {
+    f.section_at.push_back(range_[0] + (s + 0.5) * width);
+    f.section_area.push_back(all[3 * s] / width);
+    f.section_flow.push_back(all[3 * s + 1] / width);
+    f.section_backflow.push_back(all[3 * s + 2] / width);
+  }
+  for (int s = 0; s < slabs; ++s)
+    if (all[3 * s + 2] / width > f.reflux_max_flow_rate) {
+      f.reflux_max_flow_rate = all[3 * s + 2] / width;
+      f.reflux_max_flow_rate_at = range_[0] + (s + 0.5) * width;
+    }
+  return f;
+}
+
+LumenFigures LumenDiagnostics::record(NavierStokes& ns) {
+  const LumenFigures f = measure(ns);
+  if (f.reflux_volume > reflux_peak_) {
+    reflux_peak_ = f.reflux_volume;
+    reflux_peak_time_ = f.time;
+  }
+  return f;
+}
+
+void LumenDiagnostics::report(NavierStokes& ns, Summary& summary,
+                              const std::filesystem::path& sections) {
+  const LumenFigures f = record(ns);
+  if (!sections.empty()) {
+    CsvWriter csv(sections, {"axial_cm", "area_cm2", "flow_rate_cm3_s", "backward_flow_cm3_s"});
+    for (std::size_t s = 0; s < f.section_at.size(); ++s)
+      csv.row({f.section_at[s], f.section_area[s], f.section_flow[s], f.section_backflow[s]});
+  }
+  const auto names = columns();
+  const auto values = row(f);
+  for (std::size_t k = 1; k < names.size(); ++k)
+    summary.result("lumen_" + names[k], values[k]);
+  summary.result("lumen_reflux_volume_peak", reflux_peak_);
+  summary.result("lumen_reflux_volume_peak_time", reflux_peak_time_);
+}
+
+std::vector<std::string> LumenDiagnostics::columns() {
+  return {"time",
+          "centre_line_max_velocity",
+          "centre_line_max_at",
+          "bolus_velocity_eq_6_2",
+          "bolus_velocity_section_mean",
+          "flow_rate_middle",
+          "flow_rate_min",
+          "flow_rate_max",
+          "pressure_gradient_max",
+          "pressure_gradient_max_at",
+          "reflux_volume",
+          "reflux_centroid",
+          "reflux_max_speed",
+          "reflux_max_flow_rate",
+          "reflux_max_flow_rate_at"};
+}
+
+std::vector<double> LumenDiagnostics::row(const LumenFigures& f) {
+  return {f.time,
+          f.centre_line_max_velocity,
+          f.centre_line_max_at,
+          f.bolus_velocity_eq_6_2,
+          f.bolus_velocity_section_mean,
+          f.flow_rate_middle,
+          f.flow_rate_min,
+          f.flow_rate_max,
+          f.pressure_gradient_max,
+          f.pressure_gradient_max_at,
+          f.reflux_volume,
+          f.reflux_centroid,
+          f.reflux_max_speed,
+          f.reflux_max_flow_rate,
+          f.reflux_max_flow_rate_at};
+}
+
+}  // namespace urosim::fluid

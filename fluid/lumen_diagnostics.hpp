@@ -1,0 +1,79 @@
+#pragma once
+/// The lumen's urodynamics from the fluid field (thesis ch. 4.3 and 6), for the first wall that
+/// encloses a lumen (a tube, a duct, a plane channel or the ureter; at rest or moving), named in
+/// a scene by `diagnostics: [lumen_flow]`:
+/// - the centre line's largest speed and where (the thesis's mesh-independence variable, 4.3),
+///   from the velocity interpolated with the IB kernel at points h apart along the line;
+/// - the bolus velocity: Eq 6.2's U_max / 2 (Poiseuille's mean in a round pipe), beside the true
+///   section mean Q / A where the maximum is (they differ in a stellate lumen);
+/// - the pressure gradient's magnitude (Eq 6.3) on the centre line (the face gradients
+///   interpolated as the velocity is; next to the wall the pressure jumps across it): its
+///   largest value and where;
+/// - reflux: the urine in the lumen moving backwards (its axial velocity, along the line's
+///   tangent, below 0): its volume, the axial centroid of it, its fastest speed, and the largest
+///   backward flux through a section.
+/// Sections are two (largest) cells apart along the axis: a section's flux is the volume
+/// integral of the axial velocity weighted by a hat of that half-width about it (each cell's
+/// share going to its two nearest sections), over the spacing: the mean of the flux through the
+/// planes near it, the same on a curved lumen whatever the cells' tilt. Positions along the axis
+/// are arc lengths on the ureter's line, the axis coordinate otherwise.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/summary.hpp"
+#include "fluid/immersed_walls.hpp"
+
+namespace urosim::fluid {
+
+struct LumenFigures {
+  double time = 0;
+  double centre_line_max_velocity = 0;          ///< cm/s
+  double centre_line_max_at = 0;                ///< cm along the axis
+  double bolus_velocity_eq_6_2 = 0;             ///< U_max / 2 (cm/s)
+  double bolus_velocity_section_mean = 0;       ///< Q / A of the section at the maximum (cm/s)
+  double flow_rate_middle = 0;                  ///< Q of the section at the axis's middle (cm3/s)
+  double flow_rate_min = 0, flow_rate_max = 0;  ///< Q's range along it, 3 slabs off each end
+  double pressure_gradient_max = 0;             ///< |grad p| on the line (Eq 6.3), dyn/cm3
+  double pressure_gradient_max_at = 0;          ///< cm along the axis
+  double reflux_volume = 0;                     ///< cm3 of urine moving backwards
+  double reflux_centroid = 0;                   ///< cm along the axis (0 without reflux)
+  double reflux_max_speed = 0;                  ///< cm/s
+  double reflux_max_flow_rate = 0;              ///< the largest backward flux of a section (cm3/s)
+  double reflux_max_flow_rate_at = 0;           ///< cm along the axis
+  /// Per section (lumen_sections.csv): where, its area (cm2), flow and backward flow (cm3/s).
+  std::vector<double> section_at, section_area, section_flow, section_backflow;
+};
+
+class LumenDiagnostics {
+ public:
+  /// @throws InputError when no wall encloses a lumen (a cylinder or a sphere only).
+  explicit LumenDiagnostics(const ImmersedWalls& walls);
+
+  /// The figures of the field as it stands; fills u's and p's ghosts. Collective.
+  LumenFigures measure(NavierStokes& ns) const;
+  /// Measures and keeps the run's largest reflux (its volume and when).
+  LumenFigures record(NavierStokes& ns);
+  /// results.lumen_*: the end state's figures and the run's largest reflux volume; the end
+  /// state's sections into `sections` (the leader's, when not empty).
+  void report(NavierStokes& ns, Summary& summary, const std::filesystem::path& sections);
+
+  static std::vector<std::string> columns();  ///< lumen.csv's, in LumenFigures' order
+  static std::vector<double> row(const LumenFigures& f);
+
+ private:
+  struct Place {
+    double axial = 0;
+    std::array<double, 3> tangent{};
+  };
+  std::optional<Place> place(const std::array<double, 3>& x, double t) const;
+  const ImmersedWalls& walls_;
+  int wall_ = -1;
+  std::array<double, 2> range_{};  // the axial coordinate's extent
+  std::vector<std::array<double, 3>> line_;
+  std::vector<double> line_axial_;
+  double reflux_peak_ = 0, reflux_peak_time_ = 0;
+};
+
+}  // namespace urosim::fluid
