@@ -70,17 +70,6 @@ const UreterResolution& ureter_resolution(const std::string& name) {
                        "' is not a Table 4.1 mesh; accepted: mesh1, mesh2, mesh3, mesh4, mesh5"));
 }
 
-geometry::Centerline straight_centerline(double length) {
-  UROSIM_CHECK(length > 0 && std::isfinite(length), "straight centre line: length ", length,
-               " cm; accepted: > 0 cm");
-  // Equally spaced collinear points: the spline is then the straight line itself, and its arc
-  // length is exact to round-off.
-  std::vector<Eigen::Vector3d> p;
-  for (int k = 0; k <= 4; ++k)
-    p.emplace_back(0.0, 0.0, length * k / 4.0);
-  return geometry::Centerline(std::move(p), cat("straight centre line (", length, " cm)"));
-}
-
 std::array<double, 2> ureter_segment(const UreterMeshSpec& spec) {
   return spec.segment.value_or(std::array<double, 2>{0.0, spec.centerline.length()});
 }

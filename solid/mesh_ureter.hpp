@@ -31,15 +31,11 @@ std::span<const UreterResolution> ureter_resolutions();
 /// The row called `name`. @throws InputError naming it and listing mesh1 .. mesh5.
 const UreterResolution& ureter_resolution(const std::string& name);
 
-/// A straight centre line along +z from (0, 0, 0) to (0, 0, `length`) (cm), for tests and quick
-/// scenes; its frames have u = +x, v = +y. @throws InputError for length <= 0.
-geometry::Centerline straight_centerline(double length);
-
 /// What generate_ureter builds. Defaults: the thesis's Mesh 4 section (Table 4.1) of the star lumen
 /// (2 mm^2, 5 tips) in a 0.25 cm circle, on a straight 6 cm line.
 struct UreterMeshSpec {
   geometry::CrossSection section = geometry::CrossSection::star();
-  geometry::Centerline centerline = straight_centerline(6.0);
+  geometry::Centerline centerline = geometry::Centerline::straight(6.0);
   /// Longitudinal element size (cm): rings at uniform arc lengths no further apart than this.
   double element_size = 0.7;  // Table 4.1
   /// Arc-length interval [s0, s1] (cm) of the line to mesh; nullopt: the whole line.

@@ -44,7 +44,7 @@ void read_ureter(const Scene& scene, const Node& m, SolidSetup& s) {
   if (line == "straight") {
     const double length = m.quantity("length", Dim::length);
     UROSIM_CHECK(length > 0, m.path_of("length"), ": ", length, " cm; accepted: > 0 cm");
-    u.centerline = straight_centerline(length);
+    u.centerline = geometry::Centerline::straight(length);
   } else {
     UROSIM_CHECK(!m.has("length"), m.path_of("length"),
                  ": only with centerline: straight (a file's line has its own length; use "

@@ -307,4 +307,13 @@ void Centerline::check_bends(double outer_radius, double margin) const {
                limit, " cm");
 }
 
+Centerline Centerline::straight(double length) {
+  UROSIM_CHECK(length > 0 && std::isfinite(length), "straight centre line: length ", length,
+               " cm; accepted: > 0 cm");
+  std::vector<Eigen::Vector3d> p;
+  for (int k = 0; k <= 4; ++k)
+    p.emplace_back(0.0, 0.0, length * k / 4.0);
+  return Centerline(std::move(p), cat("straight centre line (", length, " cm)"));
+}
+
 }  // namespace urosim::geometry

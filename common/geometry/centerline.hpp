@@ -50,6 +50,10 @@ class Centerline {
                       const Eigen::Vector3d& u_hint = Eigen::Vector3d::UnitX());
   /// Reads "x, y, z" per line (cm; commas or blanks), '#' starts a comment.
   /// @throws InputError naming the file (and line) for a missing file or a bad line, and as above.
+  /// The straight line from the origin along +z, `length` cm: collinear points, so the spline is
+  /// the line itself and its arc length exact to round-off.
+  /// @throws InputError for a length that is not > 0.
+  static Centerline straight(double length);
   static Centerline read_csv(const std::filesystem::path& file,
                              const Eigen::Vector3d& u_hint = Eigen::Vector3d::UnitX());
 

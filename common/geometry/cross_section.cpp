@@ -55,15 +55,6 @@ bool segments_meet(const Vector2d& a, const Vector2d& b, const Vector2d& c, cons
 }
 
 // Crossing-number test; `p` on the boundary counts either way.
-bool inside_polygon(const std::vector<Vector2d>& v, const Vector2d& p) {
-  bool in = false;
-  for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
-    if ((v[i].y() > p.y()) != (v[j].y() > p.y()) &&
-        p.x() < v[j].x() + (p.y() - v[j].y()) * (v[i].x() - v[j].x()) / (v[i].y() - v[j].y()))
-      in = !in;
-  }
-  return in;
-}
 
 // The nearest crossing of the ray from the centre along `dir` with the polygon: edge index and
 // fraction along it; edge -1 when there is none.
@@ -499,6 +490,16 @@ double polygon_perimeter(const std::vector<Vector2d>& p) {
   for (std::size_t i = 0; i < p.size(); ++i)
     l += (p[(i + 1) % p.size()] - p[i]).norm();
   return l;
+}
+
+bool inside_polygon(const std::vector<Vector2d>& v, const Vector2d& p) {
+  bool in = false;
+  for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
+    if ((v[i].y() > p.y()) != (v[j].y() > p.y()) &&
+        p.x() < v[j].x() + (p.y() - v[j].y()) * (v[i].x() - v[j].x()) / (v[i].y() - v[j].y()))
+      in = !in;
+  }
+  return in;
 }
 
 }  // namespace urosim::geometry

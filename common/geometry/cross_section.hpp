@@ -158,6 +158,9 @@ class CrossSection {
 
 /// Shoelace area of a closed polygon (cm^2; positive when counter-clockwise).
 double polygon_area(const std::vector<Eigen::Vector2d>& p);
+
+/// Even-odd test of p against the closed polygon v.
+bool inside_polygon(const std::vector<Eigen::Vector2d>& v, const Eigen::Vector2d& p);
 /// Perimeter of a closed polygon (cm).
 double polygon_perimeter(const std::vector<Eigen::Vector2d>& p);
 

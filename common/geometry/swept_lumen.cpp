@@ -25,15 +25,6 @@ std::vector<double> rings_on(const Centerline& line, double element_size,
   return s;
 }
 
-bool inside_polygon(const std::vector<Eigen::Vector2d>& v, const Eigen::Vector2d& p) {
-  bool in = false;
-  for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++)
-    if ((v[i].y() > p.y()) != (v[j].y() > p.y()) &&
-        p.x() < v[j].x() + (p.y() - v[j].y()) * (v[i].x() - v[j].x()) / (v[i].y() - v[j].y()))
-      in = !in;
-  return in;
-}
-
 // Within d of an edge of the closed polygon.
 bool near_polygon(const std::vector<Eigen::Vector2d>& v, const Eigen::Vector2d& p, double d) {
   for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
@@ -83,10 +74,7 @@ SweptLumen SweptLumen::from_scene(const Node& n, const std::filesystem::path& ba
     if (file == "straight") {
       const double length = n.quantity("length", Dim::length);
       UROSIM_CHECK(length > 0, n.path_of("length"), ": ", length, " cm; accepted: > 0 cm");
-      std::vector<Eigen::Vector3d> p;
-      for (int k = 0; k <= 4; ++k)
-        p.emplace_back(0.0, 0.0, length * k / 4.0);
-      return Centerline(std::move(p), cat("straight centre line (", length, " cm)"));
+      return Centerline::straight(length);
     }
     const std::filesystem::path p(file);
     try {

@@ -77,7 +77,7 @@ void expect_input_error(const std::function<void()>& f, const std::vector<std::s
 
 UreterMeshSpec straight_spec(double length, double s0, double s1) {
   UreterMeshSpec s;
-  s.centerline = straight_centerline(length);
+  s.centerline = geometry::Centerline::straight(length);
   s.segment = std::array<double, 2>{s0, s1};
   return s;
 }
