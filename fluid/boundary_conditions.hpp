@@ -102,14 +102,11 @@ class BoundaryConditions {
 /// Reads fluid.boundaries: a face key (x_lo ... z_hi) or `others`, each a word (periodic,
 /// no_slip, free_slip), one entry ({pressure: 10 Ba}, {velocity: [..] cm/s, profile:
 /// parabolic}, {no_slip: [..] cm/s}, {free_slip: true}) or a list of entries with regions
-/// ({region: {disc: {centre: [x, y, z], radius: r}}} or {region: {polygon: [[x, y, z], ...]}})
-/// and the rest last. Sets grid.periodic from it.
+/// ({region: {disc: {centre: [x, y, z], radius: r}}}, {region: {polygon: [[x, y, z], ...]}} or
+/// {region: lumen}) and the rest last, as the entries BoundaryConditions is built from; `region:
+/// lumen` is left to resolve_lumen_regions. Sets grid.periodic from it.
 /// @throws InputError naming the key: an unknown type, a region off its face, an unpaired
 /// periodic face, a face left without a condition.
-BoundaryConditions read_boundaries(const Node& node, Grid& grid);
-
-/// The entries read_boundaries builds from, before they become BoundaryConditions: `region:
-/// lumen` is left to resolve_lumen_regions.
 std::array<std::vector<BoundaryEntry>, 6> read_boundary_entries(const Node& node, Grid& grid);
 
 /// Gives every `region: lumen` the opening, on its face, of the first of the lumens that meets

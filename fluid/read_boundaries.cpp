@@ -140,15 +140,6 @@ BoundaryEntry read_entry(const YAML::Node& y, const std::string& path, int f, co
 
 }  // namespace
 
-BoundaryConditions read_boundaries(const Node& node, Grid& grid) {
-  auto faces = read_boundary_entries(node, grid);
-  for (const auto& face : faces)
-    for (const auto& e : face)
-      UROSIM_CHECK(e.region.shape != Region::Shape::kLumen, e.region.path,
-                   ": region: lumen needs a wall with a lumen under fluid.effects");
-  return BoundaryConditions(grid, std::move(faces));
-}
-
 void resolve_lumen_regions(
     std::array<std::vector<BoundaryEntry>, 6>& faces, const Grid& g,
     const std::vector<std::function<bool(const std::array<double, 3>&)>>& lumens) {

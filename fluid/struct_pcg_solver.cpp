@@ -257,15 +257,7 @@ SolveResult StructPcgSolver::solve(PatchField& b, PatchField& x) {
   HYPRE_StructPCGGetNumIterations(pcg_, &it);
   r.iterations = it;
   HYPRE_StructPCGGetFinalRelativeResidualNorm(pcg_, &r.relative_residual);
-  // A CG that stops short of its cap, flags no convergence and reports a residual of 0 (or
-  // none) broke down (an indefinite preconditioner: PFMG's red-black sweeps on the ureter's
-  // reduced domain, after one iteration): its answer is not a solution. hypre also flags a solve
-  // that met its tolerance but not a stricter recheck; that one has a residual and is kept.
-  const bool flagged = HYPRE_CheckError(HYPRE_GetError(), HYPRE_ERROR_CONV) != 0;
-  if (flagged && it < cap_ && !(r.relative_residual > 0 && r.relative_residual < 1))
-    throw RunError(cat("linear solve: hypre's CG broke down after ", it,
-                       " iteration(s) without converging; accepted: another "
-                       "fluid.pressure_solver.method (boomeramg_pcg, pfmg_pcg)"));
+  check_breakdown(HYPRE_CheckError(HYPRE_GetError(), HYPRE_ERROR_CONV) != 0, r, cap_);
 
   if (!x_.borrowed) {
     std::array<HYPRE_Int, 3> lo{}, hi{}, glo{}, ghi{};
