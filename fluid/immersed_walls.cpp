@@ -29,6 +29,14 @@ ImmersedWalls::ImmersedWalls(NavierStokes& ns, IbOptions options, std::vector<Wa
     drag = drag || w.outside_relaxation() > 0;
   if (drag) {
     const Grid& g = ns.grid();
+    // Each wall's offset in cm: its cells across its axis.
+    std::vector<double> grow;
+    for (const Wall& w : walls_) {
+      double across = 0;
+      for (int d = 0; d < 3; ++d)
+        if (d != w.along()) across = std::max(across, g.h(d));
+      grow.push_back(w.outside_offset() * across);
+    }
     for (int c = 0; c < 3; ++c) {
       damping_[c] = PatchField(centred_boxes(ns.decomposition(), face_centring(c)), 0);
       for (std::size_t q = 0; q < damping_[c].size(); ++q)
@@ -36,14 +44,9 @@ ImmersedWalls::ImmersedWalls(NavierStokes& ns, IbOptions options, std::vector<Wa
           std::array<double, 3> x{g.centre(0, i), g.centre(1, j), g.centre(2, k)};
           x[c] = g.face(c, std::array<int, 3>{i, j, k}[c]);
           double rate = 0;
-          for (const Wall& w : walls_) {
-            if (w.outside_relaxation() == 0) continue;
-            double across = 0;
-            for (int d = 0; d < 3; ++d)
-              if (d != w.along()) across = std::max(across, g.h(d));
-            if (!w.in_lumen(x, 0.0, w.outside_offset() * across))
-              rate = std::max(rate, 1.0 / w.outside_relaxation());
-          }
+          for (std::size_t w = 0; w < walls_.size(); ++w)
+            if (walls_[w].outside_relaxation() > 0 && !walls_[w].in_lumen(x, 0.0, grow[w]))
+              rate = std::max(rate, 1.0 / walls_[w].outside_relaxation());
           damping_[c][q](i, j, k) = rate;
         });
     }

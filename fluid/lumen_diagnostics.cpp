@@ -91,7 +91,20 @@ std::optional<LumenDiagnostics::Place> LumenDiagnostics::place(const std::array<
   return p;
 }
 
-LumenFigures LumenDiagnostics::measure(NavierStokes& ns) const {
+std::vector<LumenDiagnostics::LumenCell> LumenDiagnostics::lumen_cells(const NavierStokes& ns,
+                                                                       double t) const {
+  const Grid& g = ns.grid();
+  std::vector<LumenCell> cells;
+  const auto& p = ns.state().p;
+  for (std::size_t q = 0; q < p.size(); ++q)
+    for_each_cell(p[q].box(), [&](int i, int j, int k) {
+      if (const auto at = place({g.centre(0, i), g.centre(1, j), g.centre(2, k)}, t))
+        cells.push_back({static_cast<int>(q), {i, j, k}, *at});
+    });
+  return cells;
+}
+
+LumenFigures LumenDiagnostics::measure(NavierStokes& ns) {
   ns.apply_boundaries();
   const Grid& g = ns.grid();
   const MPI_Comm comm = ns.decomposition().comm();
@@ -146,29 +159,27 @@ LumenFigures LumenDiagnostics::measure(NavierStokes& ns) const {
   std::vector<double> sums(3 * static_cast<std::size_t>(slabs), 0.0);
   double reflux[2] = {0, 0};  // volume, axial moment
   double back_speed = 0;
-  const double volume = g.cell_volume(), t = ns.state().time;
-  const auto& p = ns.state().p;
-  for (std::size_t q = 0; q < p.size(); ++q)
-    for_each_cell(p[q].box(), [&](int i, int j, int k) {
-      const std::array<double, 3> x{g.centre(0, i), g.centre(1, j), g.centre(2, k)};
-      const auto at = place(x, t);
-      if (!at) return;
-      const auto v = cell_velocity(ns, q, i, j, k);
-      const double ua = v[0] * at->tangent[0] + v[1] * at->tangent[1] + v[2] * at->tangent[2];
-      const double r = std::clamp((at->axial - range_[0]) / width - 0.5, 0.0, slabs - 1.0);
-      const int s0 = std::min(static_cast<int>(r), slabs - 1), s1 = std::min(s0 + 1, slabs - 1);
-      const double w1 = r - s0, w0 = 1 - w1;
-      for (const auto& [s, w] : {std::pair{s0, w0}, std::pair{s1, w1}}) {
-        sums[3 * s] += w * volume;
-        sums[3 * s + 1] += w * ua * volume;
-        if (ua < 0) sums[3 * s + 2] -= w * ua * volume;
-      }
-      if (ua < 0) {
-        reflux[0] += volume;
-        reflux[1] += at->axial * volume;
-        back_speed = std::max(back_speed, -ua);
-      }
-    });
+  const double volume = g.cell_volume();
+  // A lumen at rest has the same cells every time; a moving one is found again.
+  if (walls_.walls()[wall_].moves() || !cells_) cells_ = lumen_cells(ns, ns.state().time);
+  for (const LumenCell& cell : *cells_) {
+    const Place* at = &cell.place;
+    const auto v = cell_velocity(ns, cell.patch, cell.index[0], cell.index[1], cell.index[2]);
+    const double ua = v[0] * at->tangent[0] + v[1] * at->tangent[1] + v[2] * at->tangent[2];
+    const double r = std::clamp((at->axial - range_[0]) / width - 0.5, 0.0, slabs - 1.0);
+    const int s0 = std::min(static_cast<int>(r), slabs - 1), s1 = std::min(s0 + 1, slabs - 1);
+    const double w1 = r - s0, w0 = 1 - w1;
+    for (const auto& [s, w] : {std::pair{s0, w0}, std::pair{s1, w1}}) {
+      sums[3 * s] += w * volume;
+      sums[3 * s + 1] += w * ua * volume;
+      if (ua < 0) sums[3 * s + 2] -= w * ua * volume;
+    }
+    if (ua < 0) {
+      reflux[0] += volume;
+      reflux[1] += at->axial * volume;
+      back_speed = std::max(back_speed, -ua);
+    }
+  }
   std::vector<double> all(sums.size());
   MPI_Allreduce(sums.data(), all.data(), static_cast<int>(sums.size()), MPI_DOUBLE, MPI_SUM, comm);
   double reflux_all[2];

@@ -52,7 +52,7 @@ class LumenDiagnostics {
   explicit LumenDiagnostics(const ImmersedWalls& walls);
 
   /// The figures of the field as it stands; fills u's and p's ghosts. Collective.
-  LumenFigures measure(NavierStokes& ns) const;
+  LumenFigures measure(NavierStokes& ns);
   /// Measures and keeps the run's largest reflux (its volume and when).
   LumenFigures record(NavierStokes& ns);
   /// results.lumen_*: the end state's figures and the run's largest reflux volume; the end
@@ -68,12 +68,19 @@ class LumenDiagnostics {
     std::array<double, 3> tangent{};
   };
   std::optional<Place> place(const std::array<double, 3>& x, double t) const;
+  struct LumenCell {
+    int patch;
+    std::array<int, 3> index;
+    Place place;
+  };
+  std::vector<LumenCell> lumen_cells(const NavierStokes& ns, double t) const;
   const ImmersedWalls& walls_;
   int wall_ = -1;
   std::array<double, 2> range_{};  // the axial coordinate's extent
   std::vector<std::array<double, 3>> line_;
   std::vector<double> line_axial_;
   double reflux_peak_ = 0, reflux_peak_time_ = 0;
+  std::optional<std::vector<LumenCell>> cells_;  // this rank's lumen cells, kept for a wall at rest
 };
 
 }  // namespace urosim::fluid
