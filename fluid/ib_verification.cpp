@@ -15,7 +15,7 @@ namespace {
 using Kind = geometry::WallShape::Kind;
 
 const std::vector<std::string> kNames{"ib_pipe_poiseuille", "ib_square_duct", "peristaltic_pumping",
-                                      "schafer_turek"};
+                                      "schafer_turek", "sphere_drag"};
 
 const Wall& first_wall(const ImmersedWalls& walls, const std::string& who, Kind kind,
                        const char* what) {
@@ -154,6 +154,33 @@ void turek(const ImmersedWalls& walls, const NavierStokes& ns, Summary& summary)
   summary.result("pressure_difference_relative_error", std::abs(dp - 0.1175) / 0.1175);
 }
 
+// Clift, Grace & Weber's standard drag curve (validation.md), 0.01 < Re <= 260.
+double standard_sphere_drag(double re) {
+  const double w = std::log10(re);
+  if (re < 20) return 24 / re * (1 + 0.1315 * std::pow(re, 0.82 - 0.05 * w));
+  return 24 / re * (1 + 0.1935 * std::pow(re, 0.6305));
+}
+
+void sphere(const ImmersedWalls& walls, const NavierStokes& ns, Summary& summary) {
+  const Wall& w = first_wall(walls, "sphere_drag", Kind::kSphere, "rigid sphere");
+  const Grid& g = ns.grid();
+  // The stream runs along x: its speed is the mean through the inlet face.
+  const double area = (g.upper[1] - g.lower[1]) * (g.upper[2] - g.lower[2]);
+  const double u = flow_rate(ns, 0, g.lower[0]) / area, d = 2 * w.shape().radius;
+  const double rho = ns.properties().density, re = rho * u * d / ns.properties().viscosity;
+  UROSIM_CHECK(re > 0.01 && re <= 260, "diagnostics: sphere_drag: Re = ", re,
+               " lies outside the standard drag curve's 0.01 < Re <= 260 (validation.md)");
+  const double cd = walls.force_on(0)[0] / (0.5 * rho * u * u * M_PI * d * d / 4);
+  const double standard = standard_sphere_drag(re);
+  summary.result("drag_coefficient", cd);
+  summary.result("drag_coefficient_standard", standard);
+  summary.result("drag_coefficient_relative_error", std::abs(cd - standard) / standard);
+  summary.result("reynolds_number", re);
+  // d over the box's narrowest side: the walls raise the drag (Haberman & Sayre: x1.35 at 1/8
+  // in Stokes flow), which the bench's box-size study measures.
+  summary.result("blockage_ratio", d / std::min(g.upper[1] - g.lower[1], g.upper[2] - g.lower[2]));
+}
+
 }  // namespace
 
 void IbStatistics::add(const IbStepResult& r) {
@@ -215,6 +242,7 @@ void verify_ib(const std::string& name, const ImmersedWalls& walls, const Navier
   if (name == "ib_square_duct") duct(walls, ns, figures, summary);
   if (name == "peristaltic_pumping") peristaltic(walls, ns, setup, figures, summary);
   if (name == "schafer_turek") turek(walls, ns, summary);
+  if (name == "sphere_drag") sphere(walls, ns, summary);
 }
 
 }  // namespace urosim::fluid

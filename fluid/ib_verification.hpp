@@ -18,6 +18,9 @@
 ///   mean speed, against 5.5795 and 0.0106; pressure_difference, front minus back: the cell
 ///   pressures on the axis at least 2h outside the surface, extrapolated linearly to it, against
 ///   0.1175.
+/// - sphere_drag: a rigid sphere in a stream along x; drag_coefficient F_x / (rho U^2 / 2 pi d^2
+///   / 4) with U the inlet face's mean speed, against the standard drag curve at the run's Re
+///   (drag_coefficient_standard), and blockage_ratio, d over the box's narrowest side.
 #include <string>
 
 #include "common/summary.hpp"

@@ -75,7 +75,10 @@ void ImmersedBoundary::set_points(std::vector<IbPoint> points, std::vector<long>
     ids_ = std::move(ids);
   }
   points_ = std::move(points);
-  stencils_ = transfer_.stencils(points_);
+  {
+    ScopedTimer t(timers_, "ib_transfer");
+    stencils_ = transfer_.stencils(points_);
+  }
   velocity_ = std::move(velocity);
   respread_ = true;
   interpolated_.resize(points_.size());
@@ -130,8 +133,7 @@ IbStepResult ImmersedBoundary::step(double dt) {
   }
   for (int k = 1;; ++k) {
     // The velocity at the points once the last pressure corrects u_bar.
-    transfer_.interpolate(u, stencils_, interpolated_);
-    transfer_.interpolate_gradient(ns_.correcting_pressure(), stencils_, gradient_);
+    interpolate_both();
     const double c = ns_.correction_factor();
     double slip = 0, change = 0;
     for (std::size_t p = 0; p < points_.size(); ++p)
@@ -166,7 +168,14 @@ IbStepResult ImmersedBoundary::step(double dt) {
   return result;
 }
 
+void ImmersedBoundary::interpolate_both() {
+  ScopedTimer t(timers_, "ib_transfer");
+  transfer_.interpolate(ns_.state().u, stencils_, interpolated_);
+  transfer_.interpolate_gradient(ns_.correcting_pressure(), stencils_, gradient_);
+}
+
 void ImmersedBoundary::add_spread(const std::vector<std::array<double, 3>>& values, double dt) {
+  ScopedTimer t(timers_, "ib_transfer");
   // Into the ghosted scratch (the ghosts' share goes to its owners), then its interior.
   for (auto& f : spread_)
     std::fill(f.storage().begin(), f.storage().end(), 0.0);
@@ -188,13 +197,11 @@ void ImmersedBoundary::krylov_step(double dt, double speed, IbStepResult& result
   // W-weighted inner product, and hypre's CG solves it; each product spreads, solves the
   // pressure to its tolerance and interpolates, as one multi-direct iteration does.
   const double c = ns_.correction_factor();
-  auto& u = ns_.state().u;
   const std::size_t n = points_.size();
   const auto corrected = [&](std::vector<double>& out) {
     result.pressure = ns_.solve_pressure();
     result.pressure_iterations += result.pressure.iterations;
-    transfer_.interpolate(u, stencils_, interpolated_);
-    transfer_.interpolate_gradient(ns_.correcting_pressure(), stencils_, gradient_);
+    interpolate_both();
     out.resize(3 * n);
     for (std::size_t p = 0; p < n; ++p)
       for (int d = 0; d < 3; ++d)

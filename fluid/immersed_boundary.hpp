@@ -94,8 +94,13 @@ class ImmersedBoundary {
   /// The total force on the fluid (dyn), summed over all ranks. Collective.
   std::array<double, 3> total_force() const;
   const IbTransfer& transfer() const { return transfer_; }
+  /// Wall seconds in the transfer (interpolation, spreading, the stencils), apart from the
+  /// pressure solves the loop calls: "ib_transfer".
+  const Timers& timers() const { return timers_; }
 
  private:
+  /// I(u_bar) and I(grad p) at the points, into interpolated_ and gradient_.
+  void interpolate_both();
   void krylov_step(double dt, double speed, IbStepResult& result);
   /// force_field_ += D(values), and u += dt D(values) (dt 0: the forcing only).
   void add_spread(const std::vector<std::array<double, 3>>& values, double dt);
@@ -110,6 +115,7 @@ class ImmersedBoundary {
   std::vector<std::array<double, 3>> velocity_, force_, interpolated_, gradient_, update_;
   std::array<PatchField, 3> spread_;       // D of one iteration's update
   std::array<PatchField, 3> force_field_;  // D(force_) + body_: the next predict()'s forcing
+  Timers timers_;
 };
 
 }  // namespace urosim::fluid

@@ -32,6 +32,7 @@ class ImmersedWalls {
 
   const std::vector<Wall>& walls() const { return walls_; }
   const IbTransfer& transfer() const { return ib_.transfer(); }
+  const Timers& timers() const { return ib_.timers(); }
   long points() const;            ///< over all walls
   double max_wall_speed() const;  ///< cm/s over the run
 

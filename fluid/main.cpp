@@ -550,6 +550,9 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
   for (const char* part : {"predict", "viscous_solve", "pressure_solve", "correct"})
     summary.set("cost", cat(part, "_seconds_per_step"),
                 steps > 0 ? ns.timers().total(part) / steps : 0.0);
+  if (walls)
+    summary.set("cost", "ib_transfer_seconds_per_step",
+                steps > 0 ? walls->timers().total("ib_transfer") / steps : 0.0);
   // ns per cell and step, per rank: the step without the pressure solve, and the solve alone.
   const double cell_steps = steps > 0 ? steps * static_cast<double>(dec.active_cells()) / size : 1;
   summary.set("cost", "ns_per_cell_step_without_pressure",

@@ -4,13 +4,14 @@
 # Tables are printed and written to out/bench/<NAME>.md and .csv (out/ is git-ignored).
 # Extra arguments after NAME go to the benchmark (solid: --quick, --meshes 0,1, --no-peer, --reps N;
 # ureter: --reps N, --threads 1,2, --passage; fluid: --quick, --reps N, --no-peer, --sizes 64,128,192,
-# --ranks 1,2, --peer-sizes 64,128, --tables 1,2,3,4).
+# --ranks 1,2, --peer-sizes 64,128, --tables 1,2,3,4; ib: --quick, --reps N, --tables 1,2,3,4,5,
+# --domains DIR).
 set -euo pipefail
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 ROOT="$(cd "$HERE/../.." && pwd)"
 PY=/usr/bin/python3
 OUT="${UROSIM_BENCH_OUT:-$ROOT/out/bench}"
-NAMES=(solid ureter fluid)
+NAMES=(solid ureter fluid ib)
 
 [ $# -ge 1 ] || { echo "usage: run_bench.sh BUILD_DIR [NAME]; names: ${NAMES[*]}" >&2; exit 2; }
 BUILD="$(cd "$1" 2>/dev/null && pwd)" || { echo "run_bench: build dir '$1' not found" >&2; exit 2; }
@@ -57,10 +58,17 @@ bench_fluid() {
   "$PY" "$HERE/fluid_bench.py" --build "$BUILD" --out "$OUT" "${EXTRA[@]}"
 }
 
+bench_ib() {
+  [ -x "$BUILD/fluid/fluid" ] || { echo "run_bench: $BUILD/fluid/fluid missing; build: cmake --build $BUILD --target fluid" >&2; exit 2; }
+  mkdir -p "$OUT"
+  "$PY" "$HERE/ib_bench.py" --build "$BUILD" --out "$OUT" "${EXTRA[@]}"
+}
+
 case "$NAME" in
   "") for n in "${NAMES[@]}"; do "bench_$n"; done ;;
   solid) bench_solid ;;
   ureter) bench_ureter ;;
   fluid) bench_fluid ;;
+  ib) bench_ib ;;
   *) echo "run_bench: unknown benchmark '$NAME'; accepted: ${NAMES[*]} (or none for all)" >&2; exit 2 ;;
 esac
