@@ -44,6 +44,10 @@ LumenDiagnostics::LumenDiagnostics(const ImmersedWalls& walls) : walls_(walls) {
   const Wall& w = walls.walls()[wall_];
   const Grid& g = walls.transfer().grid();
   const double h = std::min({g.h(0), g.h(1), g.h(2)});
+  double across = std::numeric_limits<double>::infinity();
+  for (int d = 0; d < 3; ++d)
+    if (d != w.along()) across = std::min(across, g.h(d));
+  band_ = delta_half_width(walls.transfer().kernel()) * across;
   if (w.shape().kind == Kind::kUreter) {
     const auto& lumen = *w.shape().lumen;
     range_ = lumen.segment();
@@ -94,12 +98,14 @@ std::optional<LumenDiagnostics::Place> LumenDiagnostics::place(const std::array<
 std::vector<LumenDiagnostics::LumenCell> LumenDiagnostics::lumen_cells(const NavierStokes& ns,
                                                                        double t) const {
   const Grid& g = ns.grid();
+  const Wall& w = walls_.walls()[wall_];
   std::vector<LumenCell> cells;
   const auto& p = ns.state().p;
   for (std::size_t q = 0; q < p.size(); ++q)
     for_each_cell(p[q].box(), [&](int i, int j, int k) {
-      if (const auto at = place({g.centre(0, i), g.centre(1, j), g.centre(2, k)}, t))
-        cells.push_back({static_cast<int>(q), {i, j, k}, *at});
+      const std::array<double, 3> x{g.centre(0, i), g.centre(1, j), g.centre(2, k)};
+      if (const auto at = place(x, t))
+        cells.push_back({static_cast<int>(q), {i, j, k}, *at, w.in_lumen(x, t, -band_)});
     });
   return cells;
 }
@@ -157,7 +163,7 @@ LumenFigures LumenDiagnostics::measure(NavierStokes& ns) {
   };
   // Per section: volume, axial flux x thickness, backward flux x thickness.
   std::vector<double> sums(3 * static_cast<std::size_t>(slabs), 0.0);
-  double reflux[2] = {0, 0};  // volume, axial moment
+  double reflux[4] = {0, 0, 0, 0};  // backward volume, its axial moment, volume, core volume
   double back_speed = 0;
   const double volume = g.cell_volume();
   // A lumen at rest has the same cells every time; a moving one is found again.
@@ -174,7 +180,9 @@ LumenFigures LumenDiagnostics::measure(NavierStokes& ns) {
       sums[3 * s + 1] += w * ua * volume;
       if (ua < 0) sums[3 * s + 2] -= w * ua * volume;
     }
-    if (ua < 0) {
+    reflux[2] += volume;
+    reflux[3] += cell.core ? volume : 0.0;
+    if (ua < 0 && cell.core) {
       reflux[0] += volume;
       reflux[1] += at->axial * volume;
       back_speed = std::max(back_speed, -ua);
@@ -182,8 +190,10 @@ LumenFigures LumenDiagnostics::measure(NavierStokes& ns) {
   }
   std::vector<double> all(sums.size());
   MPI_Allreduce(sums.data(), all.data(), static_cast<int>(sums.size()), MPI_DOUBLE, MPI_SUM, comm);
-  double reflux_all[2];
-  MPI_Allreduce(reflux, reflux_all, 2, MPI_DOUBLE, MPI_SUM, comm);
+  double reflux_all[4];
+  MPI_Allreduce(reflux, reflux_all, 4, MPI_DOUBLE, MPI_SUM, comm);
+  f.volume = reflux_all[2];
+  f.core_volume = reflux_all[3];
   MPI_Allreduce(&back_speed, &f.reflux_max_speed, 1, MPI_DOUBLE, MPI_MAX, comm);
   f.pressure_gradient_max = std::max(f.pressure_gradient_max, 0.0);
   f.reflux_volume = reflux_all[0];
@@ -255,7 +265,9 @@ std::vector<std::string> LumenDiagnostics::columns() {
           "reflux_centroid",
           "reflux_max_speed",
           "reflux_max_flow_rate",
-          "reflux_max_flow_rate_at"};
+          "reflux_max_flow_rate_at",
+          "volume",
+          "core_volume"};
 }
 
 std::vector<double> LumenDiagnostics::row(const LumenFigures& f) {
@@ -273,7 +285,9 @@ std::vector<double> LumenDiagnostics::row(const LumenFigures& f) {
           f.reflux_centroid,
           f.reflux_max_speed,
           f.reflux_max_flow_rate,
-          f.reflux_max_flow_rate_at};
+          f.reflux_max_flow_rate_at,
+          f.volume,
+          f.core_volume};
 }
 
 }  // namespace urosim::fluid

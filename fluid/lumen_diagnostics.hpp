@@ -11,7 +11,12 @@
 ///   largest value and where;
 /// - reflux: the urine in the lumen moving backwards (its axial velocity, along the line's
 ///   tangent, below 0): its volume, the axial centroid of it, its fastest speed, and the largest
-///   backward flux through a section.
+///   backward flux through a section. Volume, centroid and speed count only the lumen's core,
+///   the cells farther from the wall than its kernels reach (half-width x the smallest cell size
+///   across the axis): in the band the IB force spreads into, the fluid recirculates a little
+///   round the points even in a steady forward flow (the ureter at Domain 1: 0.15 cm3 of it,
+///   backward at up to 10% of the centre line's speed), which is no reflux. The section flux
+///   counts every lumen cell.
 /// Sections are two (largest) cells apart along the axis: a section's flux is the volume
 /// integral of the axial velocity weighted by a hat of that half-width about it (each cell's
 /// share going to its two nearest sections), over the spacing: the mean of the flux through the
@@ -42,6 +47,8 @@ struct LumenFigures {
   double reflux_max_speed = 0;                  ///< cm/s
   double reflux_max_flow_rate = 0;              ///< the largest backward flux of a section (cm3/s)
   double reflux_max_flow_rate_at = 0;           ///< cm along the axis
+  double volume = 0;                            ///< cm3: the lumen's cells
+  double core_volume = 0;  ///< cm3: those beyond the kernels' reach of the wall (reflux counts)
   /// Per section (lumen_sections.csv): where, its area (cm2), flow and backward flow (cm3/s).
   std::vector<double> section_at, section_area, section_flow, section_backflow;
 };
@@ -72,6 +79,7 @@ class LumenDiagnostics {
     int patch;
     std::array<int, 3> index;
     Place place;
+    bool core;  // beyond the kernels' reach of the wall: where backward flow counts as reflux
   };
   std::vector<LumenCell> lumen_cells(const NavierStokes& ns, double t) const;
   const ImmersedWalls& walls_;
@@ -79,6 +87,7 @@ class LumenDiagnostics {
   std::array<double, 2> range_{};  // the axial coordinate's extent
   std::vector<std::array<double, 3>> line_;
   std::vector<double> line_axial_;
+  double band_ = 0;  // cm: how far the wall's kernels reach into the lumen
   double reflux_peak_ = 0, reflux_peak_time_ = 0;
   std::optional<std::vector<LumenCell>> cells_;  // this rank's lumen cells, kept for a wall at rest
 };

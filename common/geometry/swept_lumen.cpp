@@ -172,10 +172,12 @@ bool SweptLumen::contains(const std::array<double, 3>& x, double grow) const {
 std::optional<double> SweptLumen::arc_length_of(const std::array<double, 3>& xa,
                                                 double grow) const {
   const Vec3 x(xa[0], xa[1], xa[2]);
-  double best = (max_radius_ + grow) * (max_radius_ + grow), s_best = -1;
+  // A shrunk lumen (grow < 0) is searched as the whole one: its gaps' boxes meet at the rings.
+  const double reach = std::max(grow, 0.0);
+  double best = (max_radius_ + reach) * (max_radius_ + reach), s_best = -1;
   for (std::size_t k = 0; k < gap_box_.size(); ++k) {
-    if ((x.array() < gap_box_[k][0].array() - grow).any() ||
-        (x.array() > gap_box_[k][1].array() + grow).any())
+    if ((x.array() < gap_box_[k][0].array() - reach).any() ||
+        (x.array() > gap_box_[k][1].array() + reach).any())
       continue;
     // The nearest point of the gap's stretch of line: Gauss-Newton on |x - c(s)|^2 from its
     // middle (the bend's radius is far above the distance, so it converges in a few steps).
@@ -202,8 +204,9 @@ std::optional<double> SweptLumen::arc_length_of(const std::array<double, 3>& xa,
   if (std::abs(along) > slack && (s_best <= segment_[0] + slack || s_best >= segment_[1] - slack))
     return std::nullopt;
   const Eigen::Vector2d uv(r.dot(f.u), r.dot(f.v));
-  if (!inside_polygon(polygon_, uv) && !(grow > 0 && near_polygon(polygon_, uv, grow)))
-    return std::nullopt;
+  const bool inside = inside_polygon(polygon_, uv);
+  if (!inside && !(grow > 0 && near_polygon(polygon_, uv, grow))) return std::nullopt;
+  if (grow < 0 && (!inside || near_polygon(polygon_, uv, -grow))) return std::nullopt;
   return s_best;
 }
 

@@ -49,7 +49,8 @@ class SweptLumen {
   /// along axis d (an anisotropic grid's cells, Table 4.2). Areas are the real triangles'.
   WallSurface surface(const std::array<double, 3>& cell) const;
   /// True inside the lumen (see above); points beyond the segment's ends are outside.
-  /// `grow` (cm): the lumen's section widened by that distance (its polygon's offset).
+  /// `grow` (cm): the lumen's section widened by that distance (its polygon's offset); below 0,
+  /// narrowed (the points at least -grow inside its polygon).
   bool contains(const std::array<double, 3>& x, double grow = 0) const;
   /// The arc length of the nearest point on the line for a point inside, else nothing.
   std::optional<double> arc_length_of(const std::array<double, 3>& x, double grow = 0) const;

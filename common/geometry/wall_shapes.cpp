@@ -220,14 +220,15 @@ WallSurface make_wall(const WallShape& s, double h) {
 bool in_lumen(const WallShape& s, const std::array<double, 3>& x, double grow) {
   const auto [a, b] = across(s.axis);
   const double da = x[a] - s.centre[a], db = x[b] - s.centre[b];
-  const bool within = x[s.axis] >= s.box[s.axis][0] && x[s.axis] <= s.box[s.axis][1];
+  const bool within =
+      x[s.axis] >= s.box[s.axis][0] && x[s.axis] <= s.box[s.axis][1] && s.radius + grow > 0;
   switch (s.kind) {
     case WallShape::Kind::kTube:
       return within && da * da + db * db < (s.radius + grow) * (s.radius + grow);
     case WallShape::Kind::kDuct:
       return within && std::abs(da) < s.radius + grow && std::abs(db) < s.radius + grow;
     case WallShape::Kind::kChannel:
-      return std::abs(x[s.axis] - s.centre[s.axis]) < s.radius + grow;
+      return s.radius + grow > 0 && std::abs(x[s.axis] - s.centre[s.axis]) < s.radius + grow;
     case WallShape::Kind::kUreter:
       return s.lumen->contains(x, grow);
     default:

@@ -55,7 +55,7 @@ WallSurface make_wall(const WallShape& shape, double h);
 /// True where x lies in the fluid the wall encloses: inside a tube or duct (within its span),
 /// between a channel's planes, inside the ureter's lumen; never for a cylinder or a sphere (their
 /// fluid is outside, unbounded).
-/// `grow` (cm) widens the lumen across its axis by that much (not along it).
+/// `grow` (cm) widens the lumen across its axis by that much (not along it); below 0, narrows it.
 bool in_lumen(const WallShape& shape, const std::array<double, 3>& x, double grow = 0);
 
 }  // namespace urosim::geometry

@@ -91,8 +91,10 @@ TEST(IbLumen, UreterOnTheReducedDomainAroundItsWallIsTheWholeBoxs) {
   EXPECT_GT(q, 0.0);
   EXPECT_LT((reduced.result("lumen_flow_rate_max") - reduced.result("lumen_flow_rate_min")) / q,
             0.1);
-  // At most a cell's worth of urine moving backwards (one cell at the wall: 3e-5 of 0.04 cm3).
-  EXPECT_LT(reduced.result("lumen_reflux_volume"), 1e-3 * 0.02 * 2);
+  // No urine moving backwards in the lumen's core (the cells beyond the kernels' reach of the
+  // wall, which must be there to count: 0.0137 of the lumen's 0.039 cm3; measured 0 backward).
+  EXPECT_GT(reduced.result("lumen_core_volume"), 0.2 * reduced.result("lumen_volume"));
+  EXPECT_EQ(reduced.result("lumen_reflux_volume"), 0.0);
 }
 
 // The drag on the fluid outside the lumen (from the wall on, as ch4_fluid_domain.yaml has it):

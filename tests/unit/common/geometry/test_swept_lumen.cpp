@@ -51,6 +51,21 @@ TEST(SweptLumen, StraightCircleInsideOutsideAndEnds) {
     EXPECT_NEAR(*lumen.arc_length_of({0.35, -0.2, z}), z - 1.0, 1e-9);
 }
 
+// grow < 0 narrows the section by that distance: the lumen's core, away from the wall.
+TEST(SweptLumen, ANegativeGrowIsTheCoreOfTheSection) {
+  const SweptLumen lumen(z_axis(2.0), CrossSection::circle(0.1, 0.25), 0.5, 64, {0.0, 2.0},
+                         {0.3, -0.2, 1.0});
+  for (const double a : {0.0, 0.7, 2.0, 4.4}) {
+    const double c = std::cos(a), s = std::sin(a);
+    // The 64-gon's inner radius 0.09988 cm, less 0.03: 0.06988.
+    EXPECT_TRUE(lumen.contains({0.3 + 0.0698 * c, -0.2 + 0.0698 * s, 1.0}, -0.03));
+    EXPECT_FALSE(lumen.contains({0.3 + 0.0701 * c, -0.2 + 0.0701 * s, 1.9}, -0.03));
+    // A shrink is searched from every gap: a point on a ring's plane is still found.
+    EXPECT_TRUE(lumen.contains({0.3 + 0.0698 * c, -0.2 + 0.0698 * s, 2.0}, -0.03));
+  }
+  EXPECT_FALSE(lumen.contains({0.3, -0.2, 1.9}, -0.2));  // narrower than the lumen: nothing
+}
+
 TEST(SweptLumen, PointsTileThePolygonTubeWithOutwardNormals) {
   const int n = 48;
   const SweptLumen lumen(z_axis(1.5), CrossSection::circle(0.1, 0.25), 0.5, n, {0.0, 1.5});
