@@ -122,7 +122,14 @@ void read_immersed_boundary(const Node& fluid, FluidSetup& s, const std::filesys
     UROSIM_CHECK(!o.single_pass || method != "conjugate_gradient", ib->path_of("inner_solve"),
                  ": single_pass is the multi_direct loop's variant; conjugate_gradient needs ",
                  "every inner solve converged (its operator must be linear)");
-    s.retraction = ib->quantity("retraction", Dim::none, kDefaultRetraction);
+    o.half_distribution = ib->choice("distribution", {"full", "half"}, "full") == "half";
+    UROSIM_CHECK(
+        !o.half_distribution || method != "conjugate_gradient", ib->path_of("distribution"),
+        ": half spreads each point's force to its wall's side only, so spreading is no ",
+        "longer interpolation's adjoint, which conjugate_gradient needs; use multi_direct");
+    s.retraction =
+        ib->quantity("retraction", Dim::none,
+                     o.half_distribution ? kHalfDistributionRetraction : kDefaultRetraction);
     UROSIM_CHECK(s.retraction >= 0 && s.retraction <= 1, ib->path_of("retraction"), ": ",
                  s.retraction, " must lie in [0, 1] (a share of the smallest cell size)");
     ib->done();
@@ -141,8 +148,9 @@ void read_immersed_boundary(const Node& fluid, FluidSetup& s, const std::filesys
   bool normal_load = loaded;
   for (const Wall& w : s.walls)
     normal_load = normal_load || w.moves();
-  o.method = method == "auto" ? (normal_load && !o.single_pass ? IbMethod::kConjugateGradient
-                                                               : IbMethod::kMultiDirect)
+  o.method = method == "auto" ? (normal_load && !o.single_pass && !o.half_distribution
+                                     ? IbMethod::kConjugateGradient
+                                     : IbMethod::kMultiDirect)
                               : ib_method(method);
   s.ib = o;
 }

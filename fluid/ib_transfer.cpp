@@ -40,7 +40,8 @@ int IbTransfer::patch_of(const std::array<double, 3>& x) const {
   return b < 0 ? -1 : local_patch_[b];
 }
 
-IbTransfer::Stencil IbTransfer::stencil(int c, const std::array<double, 3>& x) const {
+IbTransfer::Stencil IbTransfer::stencil(int c, const IbPoint& p) const {
+  const std::array<double, 3>& x = p.x;
   Stencil s;
   s.patch = patch_of(x);
   if (s.patch < 0)
@@ -66,6 +67,28 @@ IbTransfer::Stencil IbTransfer::stencil(int c, const std::array<double, 3>& x) c
     for (int a = 0; a < s.count[d]; ++a)
       s.weight[d][a] /= sum;
   }
+  const std::array<double, 3>& n = p.into_wall;
+  if (n[0] != 0 || n[1] != 0 || n[2] != 0) {
+    // The grid points on the wall's side of the point's tangent plane (on it counts).
+    const auto at = [&](int d, int i) {
+      return grid_.lower[d] + (i + (d == c ? 0.0 : 0.5)) * grid_.h(d) - x[d];
+    };
+    double kept = 0;
+    for (int e = 0; e < s.count[2]; ++e)
+      for (int b = 0; b < s.count[1]; ++b)
+        for (int a = 0; a < s.count[0]; ++a) {
+          const double side = at(0, s.first[0] + a) * n[0] + at(1, s.first[1] + b) * n[1] +
+                              at(2, s.first[2] + e) * n[2];
+          if (side < -1e-12 * grid_.h(c)) continue;
+          s.half |= std::uint64_t{1} << (a + 4 * b + 16 * e);
+          kept += s.weight[0][a] * s.weight[1][b] * s.weight[2][e];
+        }
+    // A kernel with nothing on the wall's side (a point that lies far off it) spreads in full.
+    if (kept > 0)
+      s.half_scale = 1 / kept;
+    else
+      s.half = 0;
+  }
   if (dec_.reduced())
     for (int a = 0; a < s.count[0]; ++a)
       for (int b = 0; b < s.count[1]; ++b)
@@ -88,7 +111,7 @@ IbTransfer::Stencils IbTransfer::stencils(std::span<const IbPoint> points) const
   s.reserve(3 * points.size());
   for (const IbPoint& p : points)
     for (int c = 0; c < 3; ++c)
-      s.push_back(stencil(c, p.x));
+      s.push_back(stencil(c, p));
   return s;
 }
 
@@ -155,6 +178,16 @@ void IbTransfer::spread(std::span<const IbPoint> points, const Stencils& stencil
       const Stencil& s = stencils[3 * k + c];
       CellField& g = f[c][s.patch];
       const double amount = values[k][c] * points[k].volume * inv_volume;
+      if (s.half != 0) {
+        for (int e = 0; e < s.count[2]; ++e)
+          for (int b = 0; b < s.count[1]; ++b) {
+            const double wyz = amount * s.half_scale * s.weight[1][b] * s.weight[2][e];
+            for (int a = 0; a < s.count[0]; ++a)
+              if (s.half >> (a + 4 * b + 16 * e) & 1)
+                g(s.first[0] + a, s.first[1] + b, s.first[2] + e) += s.weight[0][a] * wyz;
+          }
+        continue;
+      }
       for (int e = 0; e < s.count[2]; ++e)
         for (int b = 0; b < s.count[1]; ++b) {
           const double wyz = amount * s.weight[1][b] * s.weight[2][e];

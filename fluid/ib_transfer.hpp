@@ -14,9 +14,17 @@
 /// hold; across a periodic face it wraps through the ghosts. A kernel that would reach a removed
 /// block of a reduced domain is an error naming the point.
 ///
+/// Half distribution (Ji et al.'s HD forcing, thesis 2.4.2): a point that carries the unit
+/// normal into its wall spreads only to the grid points on the wall's side of its tangent plane,
+/// (x - X_k) . n_k >= 0, its weights there scaled to sum to one (the force's total is kept), so
+/// the fluid side is not forced directly; interpolation stays full (the point's velocity is the
+/// fluid's on both sides). D is then not I's adjoint: the forcing loop takes HD, the conjugate
+/// gradient (which needs D = I^T) does not.
+///
 /// The fields need delta_ghosts(kernel) ghost layers; interpolate() wants them filled, spread()
 /// adds into them and hands their share to the patches that own those cells.
 #include <array>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -32,6 +40,8 @@ namespace urosim::fluid {
 struct IbPoint {
   std::array<double, 3> x{};  ///< cm
   double volume = 0;          ///< W: area x cube root of the cell volume (cm3)
+  /// Half distribution: the unit normal into the wall (see above); zero: the full kernel.
+  std::array<double, 3> into_wall{};
 };
 
 /// The ghost layers a kernel needs on every field it reads or spreads into.
@@ -49,6 +59,10 @@ class IbTransfer {
     std::array<int, 3> first{};                     // the first grid index along each direction
     std::array<int, 3> count{};                     // how many (<= 4)
     std::array<std::array<double, 4>, 3> weight{};  // along each direction, summing to 1
+    /// Half distribution: the grid points spread to (bit a + 4 b + 16 e) and the factor that
+    /// makes their weights sum to one; 0: all of them.
+    std::uint64_t half = 0;
+    double half_scale = 1;
   };
   /// Three per point (x, y, z components), for points that stay put over several transfers:
   /// the forcing loop's iterations reuse them (finding a kernel's cells and weights, and checking
@@ -88,7 +102,7 @@ class IbTransfer {
   const Ownership& owners() const { return ownership_; }
 
  private:
-  Stencil stencil(int c, const std::array<double, 3>& x) const;
+  Stencil stencil(int c, const IbPoint& p) const;
   Grid grid_;
   const Decomposition& dec_;
   DeltaKernel kernel_;

@@ -47,6 +47,10 @@ struct IbOptions {
   /// convergence"; the step's last solve still goes to the tolerance (div u stays at it).
   bool single_pass = false;
   IbMethod method = IbMethod::kMultiDirect;
+  /// Half distribution (HD, ib_transfer.hpp): each point spreads to its wall's side only. The
+  /// thesis takes the full one (FD) for its slow urine; HD was proposed for high Reynolds
+  /// numbers.
+  bool half_distribution = false;
 };
 
 struct IbStepResult {
@@ -94,6 +98,7 @@ class ImmersedBoundary {
   /// The total force on the fluid (dyn), summed over all ranks. Collective.
   std::array<double, 3> total_force() const;
   const IbTransfer& transfer() const { return transfer_; }
+  const IbOptions& options() const { return options_; }
   /// Wall seconds in the transfer (interpolation, spreading, the stencils), apart from the
   /// pressure solves the loop calls: "ib_transfer".
   const Timers& timers() const { return timers_; }

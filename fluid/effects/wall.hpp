@@ -13,7 +13,10 @@
 /// smears a thin wall over about two cells each way, and the no-slip the forcing loop imposes at
 /// the points acts a fraction of a cell inside the fluid; the retraction moves it back onto the
 /// wall (Breugem 2012 retracts by 0.3 h for a sphere). One value for every scene and resolution
-/// (kDefaultRetraction); the areas stay the wall's own.
+/// (kDefaultRetraction); the areas stay the wall's own. The half distribution spreads the force
+/// on the wall's side only, so nothing smears the no-slip into the fluid and its default is 0
+/// (kHalfDistributionRetraction; the IB pipe at 32 cells across: flow 1.2% low at 0, 8% high at
+/// 0.4).
 #include <array>
 #include <memory>
 #include <string>
@@ -26,6 +29,7 @@ namespace urosim::fluid {
 
 /// The global retraction's default, a share of the smallest cell size.
 inline constexpr double kDefaultRetraction = 0.4;
+inline constexpr double kHalfDistributionRetraction = 0.0;
 
 /// A wall's points at one time, alike on every rank (ids are the indices).
 struct WallState {

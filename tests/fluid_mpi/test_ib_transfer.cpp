@@ -168,6 +168,94 @@ INSTANTIATE_TEST_SUITE_P(
                        ::testing::Values(std::array<bool, 3>{false, false, false},
                                          std::array<bool, 3>{true, false, true})));
 
+// Half distribution: each point with a normal into its wall spreads to the grid points on the
+// wall's side of its tangent plane only, and the spread total is still the points' (1e-13):
+// nothing lands where (x - X) . n < 0, for every kernel, with truncated and wrapped kernels;
+// a kernel a box face cuts off from the wall's side (never a wall's point: its kernel straddles
+// the wall) spreads in full.
+TEST_P(IbTransferKernels, HalfDistributionSpreadsToTheWallsSideAndConservesTheTotal) {
+  const auto [kernel, periodic] = GetParam();
+  Scene s(kernel, periodic);
+  auto points = all_points(s.grid);
+  const auto all_forces = forces(points.size());
+  std::vector<IbPoint> mine;
+  std::vector<std::array<double, 3>> my_forces;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    // A unit normal that turns from point to point, off every grid axis.
+    const double t = 0.9 * k, z = std::cos(1.7 * k);
+    const double r = std::sqrt(1 - z * z);
+    points[k].into_wall = {r * std::cos(t), r * std::sin(t), z};
+    if (s.transfer.patch_of(points[k].x) >= 0) {
+      mine.push_back(points[k]);
+      my_forces.push_back(all_forces[k]);
+    }
+  }
+  std::array<double, 3> point_total{}, grid_total{};
+  for (std::size_t k = 0; k < mine.size(); ++k)
+    for (int c = 0; c < 3; ++c)
+      point_total[c] += mine[k].volume * my_forces[k][c];
+  // One point at a time (every third: each spread is collective), so each grid point's share is
+  // known to come from it.
+  const double dv = s.grid.cell_volume();
+  const int count = static_cast<int>(world_sum(static_cast<double>(mine.size())));
+  long wrong_side = 0, spread_to = 0, full_off_a_face = 0, full_elsewhere = 0;
+  for (std::size_t n = 0; n < points.size(); n += 3) {
+    const IbPoint& p = points[n];
+    std::array<long, 3> right{}, wrong{};  // per component: each has its own kernel
+    const bool held = s.transfer.patch_of(p.x) >= 0;
+    const std::vector<IbPoint> one = held ? std::vector<IbPoint>{p} : std::vector<IbPoint>{};
+    const std::vector<std::array<double, 3>> f =
+        held ? std::vector<std::array<double, 3>>{{1.0, 1.0, 1.0}}
+             : std::vector<std::array<double, 3>>{};
+    for (auto& field : s.f)
+      std::fill(field.storage().begin(), field.storage().end(), 0.0);
+    s.transfer.spread(one, f, s.f);
+    for (int c = 0; c < 3; ++c)
+      for (std::size_t q = 0; q < s.f[c].size(); ++q)
+        for_each_cell(s.f[c][q].box(), [&](int i, int j, int k) {
+          if (s.f[c][q](i, j, k) == 0) return;
+          ++spread_to;
+          const std::array<int, 3> idx{i, j, k};
+          double side = 0;
+          for (int d = 0; d < 3; ++d) {
+            double x = s.grid.lower[d] + (idx[d] + (d == c ? 0.0 : 0.5)) * s.grid.h(d) - p.x[d];
+            const double length = s.grid.upper[d] - s.grid.lower[d];
+            if (s.grid.periodic[d]) x -= length * std::round(x / length);  // the nearest image
+            side += x * p.into_wall[d];
+          }
+          ++(side < -1e-12 ? wrong[c] : right[c]);
+        });
+    for (int c = 0; c < 3; ++c) {
+      if (right[c] > 0) wrong_side += wrong[c];
+      if (right[c] > 0 || wrong[c] == 0) continue;
+      // Nothing on the wall's side: only where a non-periodic face cuts the kernel.
+      bool near_face = false;
+      for (int d = 0; d < 3; ++d)
+        near_face = near_face || (!s.grid.periodic[d] &&
+                                  std::min(p.x[d] - s.grid.lower[d], s.grid.upper[d] - p.x[d]) <
+                                      delta_half_width(kernel) * s.grid.h(d));
+      ++(near_face ? full_off_a_face : full_elsewhere);
+    }
+  }
+  EXPECT_EQ(world_sum(static_cast<double>(full_elsewhere)), 0.0);
+  EXPECT_LT(world_sum(static_cast<double>(full_off_a_face)), 0.1 * points.size());
+  EXPECT_EQ(count, static_cast<int>(points.size()));
+  EXPECT_GT(world_sum(static_cast<double>(spread_to)), 0.0);
+  EXPECT_EQ(world_sum(static_cast<double>(wrong_side)), 0.0);
+  // All points at once: the totals.
+  for (auto& field : s.f)
+    std::fill(field.storage().begin(), field.storage().end(), 0.0);
+  s.transfer.spread(mine, my_forces, s.f);
+  for (int c = 0; c < 3; ++c)
+    for (std::size_t q = 0; q < s.f[c].size(); ++q)
+      for_each_cell(s.f[c][q].box(),
+                    [&](int i, int j, int k) { grid_total[c] += s.f[c][q](i, j, k) * dv; });
+  for (int c = 0; c < 3; ++c) {
+    const double want = world_sum(point_total[c]);
+    EXPECT_NEAR(world_sum(grid_total[c]), want, 1e-13 * std::abs(want) + 1e-18) << c;
+  }
+}
+
 // Kernels with a zero first moment interpolate a linear field exactly wherever the kernel is
 // whole, and so does a truncated one renormalised at a wall only to first order: checked in the
 // interior (1e-13).
