@@ -200,6 +200,7 @@ void IbStatistics::report(const ImmersedWalls& walls, const FluidSetup& s, Summa
               std::string(s.ib->method == IbMethod::kConjugateGradient ? "conjugate_gradient"
                                                                        : "multi_direct"));
   summary.set(section, "kernel", delta_kernel_names()[static_cast<int>(s.ib->kernel)]);
+  summary.set(section, "distribution", std::string(s.ib->half_distribution ? "half" : "full"));
   summary.set(section, "retraction", s.retraction);
   summary.set(section, "inner_solve", std::string(s.ib->single_pass ? "single_pass" : "converged"));
   summary.set(section, "tolerance", s.ib->tolerance);

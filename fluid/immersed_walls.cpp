@@ -1,6 +1,7 @@
 #include "fluid/immersed_walls.hpp"
 
 #include <cmath>
+#include <span>
 
 #include "common/error.hpp"
 
@@ -67,6 +68,7 @@ void ImmersedWalls::place(double t) {
   MPI_Comm_rank(comm, &me);
   MPI_Comm_size(comm, &ranks);
   const double cube = std::cbrt(g.cell_volume());
+  const bool half = ib_.options().half_distribution;
   const long total = this->points();
   if (owner_.empty()) owner_.assign(total, -1);
   std::vector<int> owner(total, -1);
@@ -95,7 +97,8 @@ void ImmersedWalls::place(double t) {
       const long id = offset_[w] + static_cast<long>(p);
       owner[id] = transfer.owners().owner(x);
       if (owner[id] != me) continue;
-      points.push_back({x, s.area[p] * cube});
+      // Half distribution: the normal into the wall (WallState's) picks the side spread to.
+      points.push_back({x, s.area[p] * cube, half ? s.normal[p] : std::array<double, 3>{0, 0, 0}});
       ids.push_back(id);
       velocity.push_back(s.v[p]);
       wall_of_.push_back(static_cast<int>(w));
@@ -228,9 +231,34 @@ double ImmersedWalls::lumen_flow_rate(int w, double at) const {
   return all;
 }
 
+std::vector<std::array<double, 3>> ImmersedWalls::felt_forces() const {
+  const Decomposition& dec = ns_.decomposition();
+  const IbTransfer& transfer = ib_.transfer();
+  const int ghosts = delta_ghosts(transfer.kernel());
+  const auto& pts = ib_.points();
+  const auto felt = [&](std::span<const std::array<double, 3>> values) {
+    std::array<PatchField, 3> f;
+    for (int c = 0; c < 3; ++c)
+      f[c] = PatchField(centred_boxes(dec, face_centring(c)), ghosts);
+    transfer.spread(pts, values, f);
+    for (int c = 0; c < 3; ++c)
+      GhostExchange(dec, face_centring(c), ghosts).fill(f[c]);
+    std::vector<std::array<double, 3>> out(pts.size());
+    transfer.interpolate(f, pts, out);
+    return out;
+  };
+  std::vector<std::array<double, 3>> out = felt(ib_.point_forces());
+  const std::vector<std::array<double, 3>> one(pts.size(), {1.0, 1.0, 1.0});
+  const std::vector<std::array<double, 3>> weight = felt(one);
+  for (std::size_t p = 0; p < out.size(); ++p)
+    for (int d = 0; d < 3; ++d)
+      out[p][d] /= weight[p][d];
+  return out;
+}
+
 ImmersedWalls::ShearStress ImmersedWalls::wall_shear_stress(int w) const {
   const double rho = ns_.properties().density;
-  const auto& f = ib_.point_forces();
+  const auto f = felt_forces();
   const auto& pts = ib_.points();
   double top = 0, sum[2] = {0, 0};
   for (std::size_t p = 0; p < f.size(); ++p) {

@@ -49,6 +49,14 @@ class ImmersedWalls {
     double max = 0, mean = 0;  ///< over the points; the mean weighted by area
   };
   ShearStress wall_shear_stress(int w) const;
+  /// The point forces (cm/s2, this rank's points) as the fluid feels them: I(D F) / I(D 1) per
+  /// component. Points denser than the kernel resolves can carry force patterns D maps to
+  /// (nearly) nothing; the forcing loop's updates (V - U) / dt leave such a part in F that grows
+  /// as 1 / dt and never decays (the IB pipe at 16 cells across: its mean shear stress read from
+  /// F was 0.28, 10 and 22 dyn/cm2 at dt 10 ms, 0.16 ms explicit and 0.1 ms; G R / 2 = 0.25).
+  /// The filter keeps what reaches the fluid: a uniform traction unchanged, that part dropped.
+  /// The wall's shear stress is read from these. Collective.
+  std::vector<std::array<double, 3>> felt_forces() const;
   /// max |I(u) - V| over the points (cm/s) in the current field: how well the wall holds.
   /// Fills u's ghosts. Collective.
   double max_slip();

@@ -61,6 +61,85 @@ TEST(IbVerification, RigidDuctFlowRateMatchesTheSeries) {
   check_lumen_flow("configs/ib_duct.yaml", "ib_duct", 16, 0.08);
 }
 
+// The wall's shear stress is read from the forces as the fluid feels them (felt_forces): the
+// raw point forces carry a part the kernel does not pass to the fluid, which grows as 1 / dt
+// (the mean read from them was 0.28 at dt 10 ms and 22 at 0.1 ms). The pipe at 16 cells across,
+// steady, at dt 10 ms and 1 ms: the same mean shear stress within 5% (measured 0.2834 and
+// 0.2829), both within 15% of G R / 2.
+TEST(IbVerification, WallShearStressDoesNotDependOnTheStep) {
+  const auto run = [](const char* dt, const char* end, const char* name) {
+    return run_fluid(
+        "configs/ib_pipe_poiseuille.yaml",
+        {"fluid.grid.cells=[26, 26, 4]", "fluid.grid.lower=[-0.8125 cm, -0.8125 cm, 0]",
+         "fluid.grid.upper=[0.8125 cm, 0.8125 cm, 0.25 cm]", cat("time.fluid_dt=", dt),
+         cat("time.end=", end)},
+        name);
+  };
+  const FluidRun coarse = run("10 ms", "1 s", "ib_pipe_wss_10ms");
+  const FluidRun fine = run("1 ms", "0.6 s", "ib_pipe_wss_1ms");
+  ASSERT_EQ(coarse.status, 0) << coarse.log;
+  ASSERT_EQ(fine.status, 0) << fine.log;
+  const double a = coarse.result("mean_wall_shear_stress"),
+               b = fine.result("mean_wall_shear_stress");
+  std::printf("ib_pipe mean wall shear stress: %.4g at dt 10 ms, %.4g at 1 ms (G R / 2 = 0.25)\n",
+              a, b);
+  EXPECT_NEAR(b / a, 1.0, 0.05);
+  EXPECT_NEAR(a / 0.25, 1.0, 0.15);
+  EXPECT_NEAR(b / 0.25, 1.0, 0.15);
+}
+
+// The IB with the explicit viscous step (the thesis's, AB2): the pipe at 16 cells across, to
+// 0.5 s (the slowest mode decays as e^-23t) at the step's viscous limit (about 3000 steps),
+// within 8% of Hagen-Poiseuille (measured 0.19% at 1 s; Crank-Nicolson 1.26%).
+TEST(IbVerification, RigidPipeByTheExplicitViscousStep) {
+  const FluidRun r =
+      run_fluid("configs/ib_pipe_poiseuille.yaml",
+                {"fluid.grid.cells=[26, 26, 4]", "fluid.grid.lower=[-0.8125 cm, -0.8125 cm, 0]",
+                 "fluid.grid.upper=[0.8125 cm, 0.8125 cm, 0.25 cm]", "fluid.viscous=explicit",
+                 "time.fluid_dt=auto", "time.end=0.5 s"},
+                "ib_pipe_explicit");
+  ASSERT_EQ(r.status, 0) << r.log;
+  std::printf("ib_pipe, explicit viscous step: flow-rate error %.4g, slip %.3g, %ld steps\n",
+              r.result("flow_rate_relative_error"), r.result("wall_slip"),
+              r.summary["steps"]["fluid"].as<long>());
+  EXPECT_LT(r.result("flow_rate_relative_error"), 0.08);
+  EXPECT_LT(r.result("wall_slip"), 1e-3);
+}
+
+// Test 2 with the explicit viscous step (long: about 900 steps of the viscous limit): c_D within
+// 6% of 5.5795 at D/h = 16 (measured 5.645, 1.2%; Crank-Nicolson 5.596).
+TEST(LongIbVerification, SchaferTurekByTheExplicitViscousStep) {
+  const FluidRun r =
+      run_fluid("configs/ib_cylinder_turek.yaml", {"fluid.viscous=explicit"}, "ib_turek_explicit");
+  ASSERT_EQ(r.status, 0) << r.log;
+  std::printf("Schafer-Turek, explicit viscous step: c_D %.5g\n", r.result("drag_coefficient"));
+  EXPECT_NEAR(r.result("drag_coefficient") / 5.5795, 1.0, 0.06);
+}
+
+// The half distribution (each point spreads to its wall's side only, retraction 0): the pipe at
+// 32 cells across within 3% of Hagen-Poiseuille (measured 1.25%; 0.67% at 16, 0.83% at 64: the
+// forcing loop converges less far, 5 steps at its cap, and leaves about 1%), the slip below
+// 2e-3 of the mean (1.3e-3). HD's one-sided force holds the wall less tightly than FD's at this
+// low Reynolds number, which is why the thesis (and our default) takes FD.
+TEST(IbVerification, RigidPipeByHalfDistribution) {
+  const int n = 32, m = n + 10;
+  const double half = 0.5 * m / n;
+  const FluidRun r =
+      run_fluid("configs/ib_pipe_poiseuille.yaml",
+                {cat("fluid.grid.cells=[", m, ", ", m, ", 4]"),
+                 cat("fluid.grid.lower=[", -half, " cm, ", -half, " cm, 0]"),
+                 cat("fluid.grid.upper=[", half, " cm, ", half, " cm, ", 4.0 / n, " cm]"),
+                 "fluid.immersed_boundary.distribution=half"},
+                "ib_pipe_half");
+  ASSERT_EQ(r.status, 0) << r.log;
+  std::printf("ib_pipe, half distribution: flow-rate error %.4g, slip %.3g at %d cells\n",
+              r.result("flow_rate_relative_error"), r.result("wall_slip"), n);
+  EXPECT_EQ(r.summary["immersed_boundary"]["distribution"].as<std::string>(), "half");
+  EXPECT_DOUBLE_EQ(r.summary["immersed_boundary"]["retraction"].as<double>(), 0.0);
+  EXPECT_LT(r.result("flow_rate_relative_error"), 0.03);
+  EXPECT_LT(r.result("wall_slip"), 2e-3);
+}
+
 // Test 1, long: within 3% at 64 cells across, the order from 32.
 TEST(LongIbVerification, RigidPipeAt64Cells) {
   check_lumen_flow("configs/ib_pipe_poiseuille.yaml", "ib_pipe", 32, 0.03);
