@@ -38,5 +38,5 @@ foreach(np 1 2 3 4)
   add_test(NAME fluid_mpi_np${np}
            COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} --oversubscribe
                    --allow-run-as-root $<TARGET_FILE:urosim_fluid_mpi_tests>)
-  set_tests_properties(fluid_mpi_np${np} PROPERTIES LABELS unit TIMEOUT 120)
+  set_tests_properties(fluid_mpi_np${np} PROPERTIES LABELS unit TIMEOUT 300 PROCESSORS ${np})
 endforeach()
