@@ -45,9 +45,9 @@ void check_lumen_flow(const std::string& scene, const std::string& name, int n, 
   EXPECT_LT(fine.result("wall_slip"), 1e-3);
   EXPECT_EQ(fine.summary["immersed_boundary"]["steps_at_cap"].as<long>(), 0);
   // The mean wall shear stress from the points' traction against the lumen's force balance:
-  // within 15% (measured 8.9% for the pipe, 11.8% for the duct at 32 cells: the kernel spreads
-  // part of the wall's force beyond it, where the box walls take it, so the points carry 8.5%
-  // more than the lumen's body force).
+  // within 15% (measured 8.9% for the pipe, 9.2% for the duct at 32 cells, from the felt forces:
+  // the kernel spreads part of the wall's force beyond it, where the box walls take it, so the
+  // points carry 8.5% more than the lumen's body force).
   std::printf("%s: mean wall shear stress error %.3g at %d cells\n", name.c_str(),
               fine.result("wall_shear_stress_relative_error"), 2 * n);
   EXPECT_LT(fine.result("wall_shear_stress_relative_error"), 0.15);
