@@ -83,7 +83,7 @@ IbTransfer::Stencil IbTransfer::stencil(int c, const IbPoint& p) const {
           s.half |= std::uint64_t{1} << (a + 4 * b + 16 * e);
           kept += s.weight[0][a] * s.weight[1][b] * s.weight[2][e];
         }
-    // A kernel with nothing on the wall's side (a point that lies far off it) spreads in full.
+    // A kernel with nothing on the wall's side (a box face cuts it off) spreads in full.
     if (kept > 0)
       s.half_scale = 1 / kept;
     else
