@@ -711,6 +711,32 @@ def build_info(exe):
     return 'commit %s%s, fluid built %s' % (rev, ' (fluid/ or common/ modified)' if dirty else '', built)
 
 
+def prepare_runs(build, out, name):
+    """The fluid executable (exits naming the build command when missing), a fresh
+    OUT/<name>_runs/ and the runner writing there."""
+    exe = os.path.join(os.path.abspath(build), 'fluid', 'fluid')
+    if not os.access(exe, os.X_OK):
+        sys.exit('%s_bench: %s not found; build it: cmake --build %s --target fluid'
+                 % (name, exe, build))
+    os.makedirs(out, exist_ok=True)
+    work = os.path.join(out, name + '_runs')
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    return Fluid(build, work), exe
+
+
+def run_warnings(exe, built_at_start, busy, slowed):
+    """The header's warnings: the executable rebuilt during the bench, other work on the cores
+    (`slowed`: what it slows)."""
+    lines = []
+    if os.path.getmtime(exe) != built_at_start:
+        lines += ['', '**The fluid executable was rebuilt while the bench ran**: the rows may '
+                      'come from different builds.']
+    if busy > 0.25:
+        lines += ['', '**The machine was busy**: %s.' % slowed]
+    return lines
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     ap.add_argument('--build', required=True)
@@ -729,15 +755,7 @@ def main():
     ranks = [int(x) for x in args.ranks.split(',')]
     peer_sizes = [int(x) for x in (args.peer_sizes or ('64' if args.quick else '64,128')).split(',')]
 
-    fluid_exe = os.path.join(os.path.abspath(args.build), 'fluid', 'fluid')
-    if not os.access(fluid_exe, os.X_OK):
-        sys.exit('fluid_bench: %s not found; build it: cmake --build %s --target fluid'
-                 % (fluid_exe, args.build))
-    os.makedirs(args.out, exist_ok=True)
-    work = os.path.join(args.out, 'fluid_runs')
-    shutil.rmtree(work, ignore_errors=True)
-    os.makedirs(work)
-    fluid = Fluid(args.build, work)
+    fluid, fluid_exe = prepare_runs(args.build, args.out, 'fluid')
     built_at_start = os.path.getmtime(fluid_exe)
 
     t_start = time.time()
@@ -777,12 +795,9 @@ def main():
                  os.cpu_count() or 1, build_info(fluid_exe), (time.time() - t_start) / 60,
                  timings['cost'] / 60, timings['peer'] / 60, timings['domain4'] / 60,
                  timings['taylor_green'] / 60, busy, load_start, loadavg())]
-    if os.path.getmtime(fluid_exe) != built_at_start:
-        header += ['', '**The fluid executable was rebuilt while the bench ran**: the rows may '
-                       'come from different builds.']
-    if busy > 0.25:
-        header += ['', '**The machine was busy**: the 2-rank figures and the wall seconds are '
-                       'slowed by the other work sharing the cores.']
+    header += run_warnings(fluid_exe, built_at_start, busy,
+                           'the 2-rank figures and the wall seconds are slowed by the other work '
+                           'sharing the cores')
     lines = header
     if cost:
         lines += [''] + format_cost(cost, info)

@@ -29,17 +29,14 @@ Writes DIR/ib.md (the printed tables) and DIR/ib.csv. Runs go to DIR/ib_runs/ (s
 fields deleted). See tests/bench/README.md, "ib".
 """
 import argparse
-import math
 import os
-import shutil
 import statistics
-import sys
 import time
 
 import numpy as np
 import yaml
 
-from fluid_bench import Fluid, build_info, check, log, write_csv
+from fluid_bench import build_info, check, log, prepare_runs, run_warnings, write_csv
 from solid_bench import OtherLoad, cpu_model, loadavg
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -64,9 +61,10 @@ DOMAINS = {1: (32, 224, 480), 2: (32, 224, 448), 3: (64, 448, 480), 4: (64, 448,
 URETER_DT = 1e-4
 
 
-def pipe_sets(n, length, end=None):
-    """The pipe scene at n cells across its diameter (1 cm), the box 5 cells beyond the wall,
-    `length` cm along its periodic axis; `end` s simulated (None: the scene's, to steady)."""
+def across_sets(n, length, end=None):
+    """The pipe or duct scene (diameter or side 1 cm) at n cells across, the box 5 cells beyond
+    the wall, `length` cm (at least 4 cells) along its periodic axis; `end` s simulated (None:
+    the scene's, to steady)."""
     h = 1.0 / n
     half = (n / 2 + 5) * h
     nz = max(4, round(length / h))
@@ -128,7 +126,7 @@ def table_cost(fluid, sizes, reps):
         runs = []
         for rep in range(reps):
             tag = 'cost_%d_%s_%s_%d' % (n, kernel, label.replace(', ', '_').replace(' ', '_'), rep)
-            run = fluid.run(PIPE, 2, pipe_sets(n, 0.5, COST_STEPS * PIPE_DT) + sets +
+            run = fluid.run(PIPE, 2, across_sets(n, 0.5, COST_STEPS * PIPE_DT) + sets +
                             ['fluid.immersed_boundary.kernel=' + kernel], tag, PIPE_DT)
             check(run, 'pipe %d across, %s, %s' % (n, kernel, label))
             runs.append(run_row(run, {'table': 'cost', 'across': n, 'kernel': kernel,
@@ -176,8 +174,7 @@ def table_accuracy(fluid, sizes, reps):
                 for rep in range(reps):
                     tag = 'acc_%s_%d_%s_%d' % (name, n, label.replace(', ', '_').replace(' ', '_'),
                                                rep)
-                    geo = pipe_sets(n, 0.125) if name == 'pipe' else duct_sets(n)
-                    run = fluid.run(scene, 2, geo + sets, tag, PIPE_DT)
+                    run = fluid.run(scene, 2, across_sets(n, 4.0 / n) + sets, tag, PIPE_DT)
                     check(run, '%s %d across, %s' % (name, n, label))
                     res = run['summary']['results']
                     runs.append(run_row(run, {
@@ -190,15 +187,6 @@ def table_accuracy(fluid, sizes, reps):
                        row['timer_s_per_step']))
                 rows.append(row)
     return rows
-
-
-def duct_sets(n):
-    """The duct scene (side 1 cm) at n cells across its side, the box 5 cells beyond."""
-    h = 1.0 / n
-    half = (n / 2 + 5) * h
-    return ['fluid.grid.cells=[%d, %d, 4]' % (n + 10, n + 10),
-            'fluid.grid.lower=[%.10g cm, %.10g cm, 0]' % (-half, -half),
-            'fluid.grid.upper=[%.10g cm, %.10g cm, %.10g cm]' % (half, half, 4 * h)]
 
 
 def format_accuracy(rows, reps):
@@ -434,15 +422,7 @@ def main():
     args = ap.parse_args()
     reps = args.reps or (1 if args.quick else 3)
     tables = {int(x) for x in args.tables.split(',')}
-    exe = os.path.join(os.path.abspath(args.build), 'fluid', 'fluid')
-    if not os.access(exe, os.X_OK):
-        sys.exit('ib_bench: %s not found; build it: cmake --build %s --target fluid'
-                 % (exe, args.build))
-    os.makedirs(args.out, exist_ok=True)
-    work = os.path.join(args.out, 'ib_runs')
-    shutil.rmtree(work, ignore_errors=True)
-    os.makedirs(work)
-    fluid = Fluid(args.build, work)
+    fluid, exe = prepare_runs(args.build, args.out, 'ib')
     built_at_start = os.path.getmtime(exe)
     t_start, load_start, others = time.time(), loadavg(), OtherLoad()
     log('ib bench: tables %s, %d repeat(s)%s; load average %s'
@@ -467,7 +447,7 @@ def main():
         lines.extend([''] + fmt(got))
 
     timed('cost', 1, lambda: table_cost(fluid, cost_sizes, reps), lambda r: format_cost(r, reps))
-    timed('accuracy', 2, lambda: table_accuracy(fluid, acc_sizes, 1 if args.quick else 1),
+    timed('accuracy', 2, lambda: table_accuracy(fluid, acc_sizes, 1),
           lambda r: format_accuracy(r, 1))
     timed('sphere', 3, lambda: table_sphere(fluid, spheres), format_sphere)
     timed('ureter', 4, lambda: table_ureter(fluid, domains, 1 if args.quick else 2),
@@ -483,12 +463,8 @@ def main():
                  os.cpu_count() or 1, build_info(exe), (time.time() - t_start) / 60,
                  ', '.join('%s %.1f' % (k, v / 60) for k, v in timings.items()), busy, load_start,
                  loadavg())]
-    if os.path.getmtime(exe) != built_at_start:
-        header += ['', '**The fluid executable was rebuilt while the bench ran**: the rows may '
-                       'come from different builds.']
-    if busy > 0.25:
-        header += ['', '**The machine was busy**: the timings are slowed by the other work '
-                       'sharing the cores.']
+    header += run_warnings(exe, built_at_start, busy,
+                           'the timings are slowed by the other work sharing the cores')
     text = '\n'.join(header + lines) + '\n'
     print()
     print(text)
