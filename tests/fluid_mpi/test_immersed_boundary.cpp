@@ -100,6 +100,11 @@ ChannelResult run_channel(int ny, bool single_pass = false) {
   return r;
 }
 
+// The steady states below take many small pressure solves: beyond 2 ranks on a 2-core machine
+// each waits on descheduled ranks (6 s on 2 ranks, 29 s on 3), so they run on 1 and 2; the walls'
+// rank independence is IbParallel's (1, 2 and 4 ranks, integration tests).
+constexpr const char* kSteadyRanks = "a steady state, run on 1 and 2 ranks";
+
 // The planes' steady flow against Poiseuille's at 20, 40 and 80 cells across the box (12, 24,
 // 48 across the gap): the error (the kernel smears each wall over two cells: an O(h) shift of
 // the effective gap; measured 0.199, 0.103, 0.053 of the peak, orders 0.95, 0.98) falls at
@@ -107,6 +112,7 @@ ChannelResult run_channel(int ny, bool single_pass = false) {
 // at the points below 1e-3 of the speed each step (the loop's tolerance 1e-4); at steady state
 // the two walls take the whole box's body force (1e-3).
 TEST(ImmersedBoundary, RigidPlanesMakePoiseuilleBetweenThemAtFirstOrder) {
+  if (world_size() > 2) GTEST_SKIP() << kSteadyRanks;
   std::vector<double> errors;
   for (int ny : {20, 40, 80}) {
     const ChannelResult r = run_channel(ny);
@@ -127,6 +133,7 @@ TEST(ImmersedBoundary, RigidPlanesMakePoiseuilleBetweenThemAtFirstOrder) {
 // tolerance) reaches the same steady state (1e-6 of the peak) at 20 cells, and the forcing loop
 // still converges every step.
 TEST(ImmersedBoundary, TheThesisSinglePassReachesTheSameSteadyState) {
+  if (world_size() > 2) GTEST_SKIP() << kSteadyRanks;
   const ChannelResult full = run_channel(20), single = run_channel(20, true);
   EXPECT_NEAR(single.error, full.error, 1e-6);
   EXPECT_LT(single.last.slip, 1e-3);

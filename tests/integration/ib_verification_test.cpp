@@ -150,11 +150,12 @@ TEST(LongIbVerification, RigidDuctAt64Cells) {
 }
 
 // Test 2: Schäfer & Turek 2D-1 (Re 20) at D/h = 16: the drag coefficient within 6% of 5.5795
-// (measured 5.596, 0.29%); the front-back pressure difference and the lift are printed (0.1155
-// against 0.1175, and 0.0143 against 0.0106: the lift, a hundredth of the drag, is the
-// asymmetry of a staircase cylinder at 16 cells).
+// (measured 5.595, 0.28%); the front-back pressure difference and the lift are printed (0.1155
+// against 0.1175, and 0.0134 against 0.0106: the lift, a hundredth of the drag, is the
+// asymmetry of a staircase cylinder at 16 cells). 4 s of the scene's 6: the drag has settled
+// (5.5951 at 4 s, 5.5960 at 6 s, measured).
 TEST(IbVerification, SchaferTurekDragAtSixteenCellsAcross) {
-  const FluidRun r = run_fluid("configs/ib_cylinder_turek.yaml", {}, "ib_turek_16");
+  const FluidRun r = run_fluid("configs/ib_cylinder_turek.yaml", {"time.end=4 s"}, "ib_turek_16");
   ASSERT_EQ(r.status, 0) << r.log;
   std::printf("Schafer-Turek D/h 16: c_D %.4f (error %.3g), dp %.4f (error %.3g), c_L %.4f\n",
               r.result("drag_coefficient"), r.result("drag_coefficient_relative_error"),
@@ -162,7 +163,7 @@ TEST(IbVerification, SchaferTurekDragAtSixteenCellsAcross) {
               r.result("lift_coefficient"));
   EXPECT_NEAR(r.result("reynolds_number"), 20, 0.01);
   EXPECT_LT(r.result("drag_coefficient_relative_error"), 0.06);
-  // The loop converges in every step but the impulsive start's first few (4 of 640 measured).
+  // The loop converges in every step but the impulsive start's first few (4 of 425 measured).
   EXPECT_LE(r.summary["immersed_boundary"]["steps_at_cap"].as<long>(), 10);
 }
 
@@ -248,6 +249,8 @@ TEST(IbVerification, NearlyClosedLumenStaysStableByMultiDirect) {
 // Test 3, long: the axisymmetric tube (phi 0.4) on 2 ranks, within 10% of the theory at free
 // pumping and within 0.05 pi a^2 c of it at the adverse rise that halves the free flow,
 //   dP = (Theta_0 / 2) 8 mu lambda c J_4 / a^2   (validation.md).
+// Measured: free 0.5507 against 0.5110 (+7.8%), adverse (933 Ba) 0.2840 against 0.2555
+// (+0.029), 16 min a run.
 TEST(LongIbVerification, PeristalticTubeAgainstShapiro) {
   const double phi = 0.4, a = 0.1, lambda = 2, c = 1, mu = 1, p2 = phi * phi;
   const double j4 = (2 + 3 * p2) / (2 * std::pow(1 - p2, 3.5));
