@@ -90,7 +90,8 @@ TEST(IbVerification, WallShearStressDoesNotDependOnTheStep) {
 
 // The IB with the explicit viscous step (the thesis's, AB2): the pipe at 16 cells across, to
 // 0.5 s (the slowest mode decays as e^-23t) at the step's viscous limit (about 3000 steps),
-// within 8% of Hagen-Poiseuille (measured 0.19% at 1 s; Crank-Nicolson 1.26%).
+// within 8% of Hagen-Poiseuille (measured 0.19% at 1 s, as Crank-Nicolson at the same step; the
+// scene's 10 ms steps give 1.26%: the rigid wall's flow depends on the step, README).
 TEST(IbVerification, RigidPipeByTheExplicitViscousStep) {
   const FluidRun r =
       run_fluid("configs/ib_pipe_poiseuille.yaml",
