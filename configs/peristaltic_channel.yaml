@@ -8,6 +8,9 @@
 # body force on the lumen only. 6 cells across a, 100 steps a period (the moving wall's error is
 # first order in the step: 21% of the pumped flow at phi 0.2 with 40 steps, 8% with 100), two
 # cells deep; the forces come from the conjugate gradient (the default for a moving wall).
+# Cells twice as long along the wave as across (60 a wavelength, as the tube's 40): the wall
+# changes over all of them, and 120 moved the flow by 0.2-0.9% of theory (phi 0.2: -7.9% against
+# -8.1%; 0.6: -2.0% against -2.9%) at 2.3x the time.
 scene: peristaltic_channel
 time: {end: 4 s, fluid_dt: 20 ms}
 output: {dir: out/peristaltic_channel}
@@ -16,7 +19,7 @@ fluid:
   density: 1 g/cm3
   viscosity: 1 P
   viscous: crank_nicolson
-  grid: {cells: [120, 68, 2], lower: [0, -0.566667 cm, 0], upper: [2 cm, 0.566667 cm, 0.0333333 cm]}
+  grid: {cells: [60, 68, 2], lower: [0, -0.566667 cm, 0], upper: [2 cm, 0.566667 cm, 0.0333333 cm]}
   boundaries:
     x_lo: periodic
     x_hi: periodic

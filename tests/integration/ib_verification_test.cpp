@@ -184,8 +184,9 @@ TEST(LongIbVerification, SchaferTurekAtThirtyTwoCellsAcross) {
 }
 
 // Test 3: kinematic peristalsis in the plane channel (lambda / a = 20, Re 0.1, 6 cells across a,
-// 100 steps a period): the free-pumping mean flow over 2 a c within 10% of 3 phi^2 / (2 + phi^2)
-// (measured -7.9%, -5.8%, -2.0% for phi 0.2, 0.4, 0.6; at 12 cells across a and 200 steps a
+// 2h along the wave, 100 steps a period): the free-pumping mean flow over 2 a c within 10% of
+// 3 phi^2 / (2 + phi^2) (measured -8.1%, -6.2%, -2.9% for phi 0.2, 0.4, 0.6; -7.9%, -5.8%, -2.0%
+// with h along the wave; at 12 cells across a (h along) and 200 steps a
 // period phi 0.4 is -1.6%: the error is the moving wall's, first order in the step).
 void check_free_pumping(double phi, const std::string& dt) {
   const FluidRun r = run_fluid(
