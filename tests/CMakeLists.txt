@@ -4,7 +4,8 @@ include(GoogleTest)
 file(GLOB_RECURSE UROSIM_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(urosim_unit_tests ${UROSIM_UNIT_TESTS})
 target_include_directories(urosim_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(urosim_unit_tests PRIVATE urosim_solid_lib GTest::gtest GTest::gtest_main)
+target_link_libraries(urosim_unit_tests PRIVATE urosim_solid_lib urosim_coupler GTest::gtest
+                                                GTest::gtest_main)
 target_compile_definitions(urosim_unit_tests PRIVATE
   UROSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" UROSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
 gtest_discover_tests(urosim_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

@@ -1,0 +1,25 @@
+#pragma once
+/// The scene's `coupling:` block (ARCHITECTURE.md, the coupler's protocol): the scheme, its
+/// window's substeps, and what each scheme alone takes. A key another scheme takes is refused.
+#include <optional>
+
+#include "common/scene.hpp"
+
+namespace urosim::coupler {
+
+enum class Scheme { kExplicit, kImplicit };
+
+struct CouplingOptions {
+  Scheme scheme = Scheme::kImplicit;
+  std::optional<long> substeps;  ///< solid steps a fluid step; nullopt: auto
+  int extrapolation = 0;         ///< explicit: 0 holds the last force, 1 extrapolates the last two
+  double tolerance = 1e-6;       ///< implicit: the change in X over its largest value
+  long max_iterations = 50;      ///< implicit: iterations a window
+  double relaxation = 0.5;       ///< implicit: Aitken's first factor each window
+};
+
+/// Reads `coupling` from the scene root (absent: the defaults).
+/// @throws InputError naming the key and what it accepts.
+CouplingOptions read_coupling(const Node& root);
+
+}  // namespace urosim::coupler
