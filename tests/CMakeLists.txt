@@ -41,3 +41,11 @@ foreach(np 1 2 3 4)
                    --allow-run-as-root $<TARGET_FILE:urosim_fluid_mpi_tests>)
   set_tests_properties(fluid_mpi_np${np} PROPERTIES LABELS unit TIMEOUT 300 PROCESSORS ${np})
 endforeach()
+
+# The coupler's MPMD start-up: a probe program launched as two programs of one job.
+add_executable(coupler_partner_probe coupler_mpmd/partner_probe.cpp)
+target_link_libraries(coupler_partner_probe PRIVATE urosim_coupler)
+add_test(NAME coupler_partner
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/coupler_mpmd/check_partner.sh ${MPIEXEC_EXECUTABLE}
+                 $<TARGET_FILE:coupler_partner_probe>)
+set_tests_properties(coupler_partner PROPERTIES LABELS unit TIMEOUT 200 PROCESSORS 2)
