@@ -24,6 +24,9 @@ class Ownership {
   /// The box that holds x (an index into the constructor's list), or -1.
   int box_of(const std::array<double, 3>& x) const;
   const std::vector<OwnedBox>& boxes() const { return boxes_; }
+  const std::array<double, 3>& lower() const { return lower_; }
+  const std::array<double, 3>& spacing() const { return spacing_; }
+  const std::array<int, 3>& cells() const { return cells_; }
 
  private:
   std::array<double, 3> lower_, spacing_;

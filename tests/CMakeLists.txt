@@ -42,10 +42,12 @@ foreach(np 1 2 3 4)
   set_tests_properties(fluid_mpi_np${np} PROPERTIES LABELS unit TIMEOUT 300 PROCESSORS ${np})
 endforeach()
 
-# The coupler's MPMD start-up: a probe program launched as two programs of one job.
-add_executable(coupler_partner_probe coupler_mpmd/partner_probe.cpp)
-target_link_libraries(coupler_partner_probe PRIVATE urosim_coupler)
-add_test(NAME coupler_partner
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/coupler_mpmd/check_partner.sh ${MPIEXEC_EXECUTABLE}
-                 $<TARGET_FILE:coupler_partner_probe>)
-set_tests_properties(coupler_partner PROPERTIES LABELS unit TIMEOUT 200 PROCESSORS 2)
+# The coupler over MPMD: probe programs launched as two programs of one job (start-up, routing).
+foreach(probe partner router)
+  add_executable(coupler_${probe}_probe coupler_mpmd/${probe}_probe.cpp)
+  target_link_libraries(coupler_${probe}_probe PRIVATE urosim_coupler)
+endforeach()
+add_test(NAME coupler_mpmd
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/coupler_mpmd/check_mpmd.sh ${MPIEXEC_EXECUTABLE}
+                 $<TARGET_FILE:coupler_partner_probe> $<TARGET_FILE:coupler_router_probe>)
+set_tests_properties(coupler_mpmd PROPERTIES LABELS unit TIMEOUT 300 PROCESSORS 2)

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# The coupler's start-up, launched as the executables are (MPMD): two programs find each other;
-# a different scene, one program alone, or two of one role each fail with their one line and a
-# non-zero status on every rank, and nothing hangs (each launch under a 30 s timeout).
-# Usage: check_partner.sh MPIEXEC PROBE
+# The coupler over MPMD, launched as the executables are. Start-up: two programs find each
+# other; a different scene, one program alone, or two of one role each fail with their one line
+# and a non-zero status on every rank. Routing: 1-3 fluid ranks against 1-2 solid ranks, points
+# crossing sub-domains; a point outside fails both. Nothing hangs (each launch: 30 s timeout).
+# Usage: check_mpmd.sh MPIEXEC PARTNER_PROBE ROUTER_PROBE
 set -u
-mpiexec=$1 probe=$2
+mpiexec=$1 probe=$2 router=$3
 launch=("$mpiexec" -q --oversubscribe --allow-run-as-root)
 fails=0
 expect() {  # expect NAME RC_WANTED(0|nonzero) PATTERN -- command...
@@ -37,4 +38,14 @@ expect "one program alone" nonzero "launched in a job of 1 program(s)" -- \
   "${launch[@]}" -np 2 "$probe" fluid 0123abcd
 expect "two fluids" nonzero "both programs of the job run the fluid" -- \
   "${launch[@]}" -np 1 "$probe" fluid 0123abcd : -np 1 "$probe" fluid 0123abcd
+for nf in 1 2 3; do
+  for ns in 1 2; do
+    expect "routing, $nf fluid / $ns solid ranks" 0 "solid: round 2: forces back in order: yes" -- \
+      "${launch[@]}" -np $nf "$router" fluid : -np $ns "$router" solid
+  done
+done
+expect "a point outside the fluid" nonzero "coupler: IB point 1 at (9, 0.11, 0.23) cm lies outside" -- \
+  "${launch[@]}" -np 2 "$router" fluid : -np 2 "$router" solid outside
+expect "the fluid fails with it" nonzero "fluid: error: coupler: the solid sent an IB point outside" -- \
+  "${launch[@]}" -np 2 "$router" fluid : -np 2 "$router" solid outside
 [[ $fails -eq 0 ]] && echo "all passed" || { echo "$fails failed"; exit 1; }
