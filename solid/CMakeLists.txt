@@ -1,6 +1,6 @@
 file(GLOB_RECURSE UROSIM_SOLID_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER UROSIM_SOLID_SOURCES EXCLUDE REGEX ".*/solid/main\\.cpp$")
 add_library(urosim_solid_lib STATIC ${UROSIM_SOLID_SOURCES})
-target_link_libraries(urosim_solid_lib PUBLIC urosim_common OpenMP::OpenMP_CXX)
+target_link_libraries(urosim_solid_lib PUBLIC urosim_common urosim_coupler OpenMP::OpenMP_CXX)
 add_executable(solid main.cpp)
 target_link_libraries(solid PRIVATE urosim_solid_lib)
