@@ -56,7 +56,7 @@ TEST(IbParallel, MovingChannelIsRankIndependent) {
                           "ib_channel_ranks", 1e-8);
 }
 
-// The conjugate gradient (the moving wall's default) too: 1e-11 measured. (Before the points
+// The conjugate gradient (the moving wall's default) too: 2e-11 measured. (Before the points
 // took their forces along when they changed rank, the predictors differed and so did the
 // stalls: 3e-6.)
 TEST(IbParallel, MovingChannelByConjugateGradientIsRankIndependent) {

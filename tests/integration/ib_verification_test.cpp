@@ -216,9 +216,10 @@ TEST(IbVerification, PeristalticChannelFreePumpingPhi06) {
 // Test 6: a nearly closed lumen, phi 0.9 (the throat 0.1 a = 0.6 h wide, so the two walls'
 // points share cells): both forcing methods stay stable, say how each step ended (converged, at
 // the cap, or stalled at the slip floor), and keep the slip and the forces bounded (measured
-// over 0.5 s: slip 1.4% of the speed, wall force 0.009 dyn, velocity 1.4 c at the throat). The
-// multi-direct loop removes a moving wall's normal slip slowly (why the conjugate gradient is
-// the default there): its slip stays below the flow's speed (0.47 measured), not at 1%.
+// over 0.5 s with h along the wave: slip 1.4% of the speed, wall force 0.009 dyn, velocity 1.4 c
+// at the throat; over the test's 0.1 s at the scene's 2h: slip 2.4%). The multi-direct loop
+// removes a moving wall's normal slip slowly (why the conjugate gradient is the default there):
+// its slip stays below the flow's speed (0.42 measured), not at 1%.
 void check_nearly_closed(const std::string& method, double slip_bound, bool reaches_cap) {
   const FluidRun r =
       run_fluid("configs/peristaltic_channel.yaml",
