@@ -15,18 +15,10 @@
 #include "solid/effects/registry.hpp"
 #include "solid/mesh_ureter.hpp"
 #include "solid/solid_solver.hpp"
+#include "unit/solid/linear_wall.hpp"
 
 namespace urosim::solid {
 namespace {
-
-WallMaterial linear_wall(double damping) {
-  WallMaterial w;
-  w.poisson = 0.35;
-  w.shear_modulus = 50000.0 / (2 * 1.35);
-  w.density = 1.0;
-  w.damping = damping;
-  return w;
-}
 
 TetMesh spec_tube(int around = 16, double length = 2.0, int along = 10) {
   TubeSpec t;

@@ -12,6 +12,7 @@
 
 #include "common/error.hpp"
 #include "solid/effects/registry.hpp"
+#include "unit/solid/linear_wall.hpp"
 
 namespace urosim::solid {
 namespace {
@@ -28,18 +29,9 @@ TubeSpec tube_spec() {
   return s;
 }
 
-WallMaterial linear_wall() {
-  WallMaterial w;
-  w.poisson = 0.35;
-  w.shear_modulus = 50000.0 / (2 * 1.35);
-  w.density = 1.0;
-  w.damping = 0.2;
-  return w;
-}
-
 struct Fixture {
   TubeSpec spec = tube_spec();
-  SolidModel model{generate_tube(spec), linear_wall()};
+  SolidModel model{generate_tube(spec), linear_wall(0.2)};
   const TetMesh& mesh() const { return model.mesh(); }
   // The node of grid position (theta, r, z) as generate_tube numbers it.
   int node(int it, int ir, int iz) const {
@@ -400,13 +392,13 @@ TEST(Contraction, BadInputNamesTheKey) {
 
   TetMesh bare = generate_tube(tube_spec());
   bare.rings.clear();
-  const SolidModel no_rings(bare, linear_wall());
+  const SolidModel no_rings(bare, linear_wall(0.2));
   expect_input_error([&] { contraction(no_rings, "{model: constant_window, pressure: 1 Ba}"); },
                      {"solid.effects.0.contraction: the mesh has no cross-section rings; a "
                       "contraction needs a generated ureter or tube mesh"});
   TetMesh no_outer = generate_tube(tube_spec());
   no_outer.face_sets.erase("outer");
-  const SolidModel without_outer(no_outer, linear_wall());
+  const SolidModel without_outer(no_outer, linear_wall(0.2));
   expect_input_error(
       [&] { contraction(without_outer, "{model: constant_window, pressure: 1 Ba}"); },
       {"solid.effects.0.contraction.distribution", "no face set 'outer'"});

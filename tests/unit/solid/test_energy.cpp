@@ -13,6 +13,7 @@
 #include "solid/effects/registry.hpp"
 #include "solid/solid_solver.hpp"
 #include "solid/wall_diagnostics.hpp"
+#include "unit/solid/linear_wall.hpp"
 
 namespace urosim::solid {
 namespace {
@@ -24,15 +25,6 @@ TetMesh small_tube() {
   t.through = 2;
   t.along = 6;
   return generate_tube(t);
-}
-
-WallMaterial linear_wall(double damping) {
-  WallMaterial w;
-  w.poisson = 0.35;
-  w.shear_modulus = 50000.0 / (2 * 1.35);
-  w.density = 1.0;
-  w.damping = damping;
-  return w;
 }
 
 std::vector<std::unique_ptr<SolidEffect>> effects(const SolidModel& model,

@@ -12,6 +12,7 @@
 #include "solid/effects/fluid_load.hpp"
 #include "solid/mesh_outputs.hpp"
 #include "solid/solid_solver.hpp"
+#include "unit/solid/linear_wall.hpp"
 
 namespace urosim::solid {
 namespace {
@@ -22,12 +23,7 @@ TEST(FluidLoad, NodesCarryThePointsForceAndTheWindowsImpulse) {
   t.length = 1.0;
   t.around = 12;
   t.along = 6;
-  WallMaterial w;
-  w.poisson = 0.35;
-  w.shear_modulus = 50000.0 / (2 * 1.35);
-  w.density = 1.0;
-  w.damping = 0.3;
-  const SolidModel model(generate_tube(t), w);
+  const SolidModel model(generate_tube(t), linear_wall(0.3));
   const LumenGrid grid = lumen_grid(model.mesh());
   const geometry::IbPointSet points = lumen_ib_points(model.mesh(), 0.05);
   ASSERT_GT(points.size(), 500);

@@ -8,6 +8,7 @@
 
 #include "common/error.hpp"
 #include "solid/effects/registry.hpp"
+#include "unit/solid/linear_wall.hpp"
 
 namespace urosim::solid {
 namespace {
@@ -21,15 +22,6 @@ TubeSpec tube_spec() {
   s.through = 2;
   s.along = 12;
   return s;
-}
-
-WallMaterial linear_wall() {
-  WallMaterial w;
-  w.poisson = 0.35;
-  w.shear_modulus = 50000.0 / (2 * 1.35);
-  w.density = 1.0;
-  w.damping = 0.2;
-  return w;
 }
 
 std::unique_ptr<SolidEffect> iap(const SolidModel& model, const std::string& yaml) {
@@ -71,7 +63,7 @@ void expect_input_error(const std::function<void()>& f, const std::vector<std::s
 }
 
 struct Fixture {
-  SolidModel model{generate_tube(tube_spec()), linear_wall()};
+  SolidModel model{generate_tube(tube_spec()), linear_wall(0.2)};
   const TetMesh& mesh() const { return model.mesh(); }
 };
 
@@ -162,7 +154,7 @@ TEST(IntraAbdominalPressure, BadInputNamesTheKey) {
   expect_input_error([&] { iap(m, "{presure: 1 Ba}"); }, {path + ".presure", "pressure"});
   TetMesh bare = generate_tube(tube_spec());
   bare.rings.clear();
-  const SolidModel no_rings(bare, linear_wall());
+  const SolidModel no_rings(bare, linear_wall(0.2));
   expect_input_error([&] { iap(no_rings, "{}"); },
                      {path + ": the mesh has no cross-section rings; intra-abdominal pressure "
                              "needs a generated ureter or tube mesh"});

@@ -12,6 +12,7 @@
 
 #include "common/units.hpp"
 #include "solid/effects/contact.hpp"
+#include "unit/solid/linear_wall.hpp"
 
 namespace urosim::solid {
 namespace {
@@ -281,11 +282,7 @@ TEST(FindContact, ViewsTheContactEffect) {
   t.around = 16;
   t.through = 2;
   t.along = 10;
-  WallMaterial w;
-  w.poisson = 0.35;
-  w.shear_modulus = 50000.0 / (2 * 1.35);
-  w.density = 1.0;
-  const SolidModel model(generate_tube(t), w);
+  const SolidModel model(generate_tube(t), linear_wall(0.0));
   std::vector<std::unique_ptr<SolidEffect>> effects;
   effects.push_back(std::make_unique<Contact>(
       Node(YAML::Load("{surface: inner}"), "solid.effects.0.contact"), model));
