@@ -13,12 +13,12 @@ void ForceHistory::begin_window(std::vector<double> f_start) {
   const bool first = start_.empty();
   UROSIM_CHECK(first || f_start.size() == start_.size(), "coupler: ", f_start.size(),
                " force values for a history of ", start_.size());
-  last_ = first ? f_start : std::move(start_);
+  const std::vector<double> last = first ? f_start : std::move(start_);
   start_ = std::move(f_start);
   slope_.assign(start_.size(), 0.0);
   if (extrapolation_ == 1)
     for (std::size_t i = 0; i < start_.size(); ++i)
-      slope_[i] = start_[i] - last_[i];
+      slope_[i] = start_[i] - last[i];
 }
 
 void ForceHistory::set_estimate(const std::vector<double>& f_end) {

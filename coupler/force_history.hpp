@@ -33,7 +33,7 @@ class ForceHistory {
 
  private:
   int extrapolation_;
-  std::vector<double> start_, last_, slope_;  // a = F_n, F_n-1, b
+  std::vector<double> start_, slope_;  // a = F_n, b
 };
 
 }  // namespace urosim::coupler
