@@ -13,9 +13,11 @@ struct CouplingOptions {
   Scheme scheme = Scheme::kImplicit;
   std::optional<long> substeps;  ///< solid steps a fluid step; nullopt: auto
   int extrapolation = 0;         ///< explicit: 0 holds the last force, 1 extrapolates the last two
-  double tolerance = 1e-6;       ///< implicit: the change in X over its largest value
-  long max_iterations = 50;      ///< implicit: iterations a window
-  double relaxation = 0.5;       ///< implicit: Aitken's first factor each window
+  /// implicit: max |G(X~) - X~| over the largest displacement since t_0 (at least a thousandth
+  /// of a fluid cell): the fluid's own solves leave about 1e-3 (the coupled tube, README)
+  double tolerance = 1e-3;
+  long max_iterations = 50;  ///< implicit: iterations a window
+  double relaxation = 0.5;   ///< implicit: Aitken's first factor each window
 };
 
 /// Reads `coupling` from the scene root (absent: the defaults).

@@ -25,15 +25,24 @@ Partner::Comm::~Comm() {
 Partner::Partner(Role role, const std::string& scene_hash, MPI_Comm world) : role_(role) {
   UROSIM_CHECK(scene_hash.size() < kHashChars, "coupler: a scene hash of ", scene_hash.size(),
                " characters (at most ", kHashChars - 1, ")");
+  // mpirun's MPMD launch numbers its programs (MPI_APPNUM); srun --multi-prog need not, and
+  // there each rank's role tells the programs apart (two of one role then look like one).
   int* attribute = nullptr;
   int present = 0;
   MPI_Comm_get_attr(MPI_COMM_WORLD, MPI_APPNUM, &attribute, &present);
-  const int app = present ? *attribute : 0;
+  const int mine_pair[2] = {present ? *attribute : 0, role == Role::kFluid ? 0 : 1};
   int rank = 0, size = 0;
   MPI_Comm_rank(world, &rank);
   MPI_Comm_size(world, &size);
-  std::vector<int> apps(static_cast<std::size_t>(size));
-  MPI_Allgather(&app, 1, MPI_INT, apps.data(), 1, MPI_INT, world);
+  std::vector<int> pairs(2 * static_cast<std::size_t>(size));
+  MPI_Allgather(mine_pair, 2, MPI_INT, pairs.data(), 2, MPI_INT, world);
+  std::vector<int> apps(static_cast<std::size_t>(size)), roles(apps.size());
+  for (std::size_t r = 0; r < apps.size(); ++r) {
+    apps[r] = pairs[2 * r];
+    roles[r] = pairs[2 * r + 1];
+  }
+  if (std::set<int>(apps.begin(), apps.end()).size() < 2) apps = roles;
+  const int app = apps[static_cast<std::size_t>(rank)];
   const std::set<int> programs(apps.begin(), apps.end());
   UROSIM_CHECK(programs.size() == 2, "coupler: the ", role_name(role), " was launched in a job of ",
                programs.size(), " program(s); a coupled scene runs as one MPMD job of two: ",

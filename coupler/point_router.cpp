@@ -10,8 +10,8 @@ namespace urosim::coupler {
 namespace {
 
 constexpr int kTag = 5302;
-constexpr int kPointValues = 8;  // id, x, v, area: ids stay exact as doubles below 2^53
-constexpr int kOutside = -1;     // a count that says a solid point lies outside the fluid
+constexpr int kPointValues = 11;  // id, x, v, area, f: ids stay exact as doubles below 2^53
+constexpr int kOutside = -1;      // a count that says a solid point lies outside the fluid
 
 int local_rank(const Partner& p) {
   int r = 0;
@@ -123,7 +123,7 @@ void PointRouter::send_points(const Ownership& fluid, const std::vector<RoutedPo
   for (const std::size_t k : order_) {
     const RoutedPoint& p = points[k];
     send.insert(send.end(), {static_cast<double>(p.id), p.x[0], p.x[1], p.x[2], p.v[0], p.v[1],
-                             p.v[2], p.area});
+                             p.v[2], p.area, p.f[0], p.f[1], p.f[2]});
   }
   swap(partner_, send, counts_, none, kPointValues);
 }
@@ -141,7 +141,8 @@ std::vector<RoutedPoint> PointRouter::receive_points() {
   std::vector<RoutedPoint> points(got.size() / kPointValues);
   for (std::size_t k = 0; k < points.size(); ++k) {
     const double* v = &got[k * kPointValues];
-    points[k] = {static_cast<long>(v[0]), {v[1], v[2], v[3]}, {v[4], v[5], v[6]}, v[7]};
+    points[k] = {
+        static_cast<long>(v[0]), {v[1], v[2], v[3]}, {v[4], v[5], v[6]}, v[7], {v[8], v[9], v[10]}};
   }
   order_.resize(points.size());
   std::iota(order_.begin(), order_.end(), 0);

@@ -16,6 +16,10 @@ struct RoutedPoint {
   long id = 0;
   std::array<double, 3> x{}, v{};  ///< cm, cm/s
   double area = 0;                 ///< cm2
+  /// The force the fluid put on the wall at this point in the last window (dyn): the forcing
+  /// loop's start, carried by the solid so it follows the point across fluid ranks and back to
+  /// a window's start when the implicit scheme repeats it.
+  std::array<double, 3> f{};
 };
 
 /// Fluid side, collective over both programs: the fluid's leader sends `ownership`.

@@ -101,12 +101,16 @@ std::array<double, 3> three(const std::vector<double>& v) {
 // `loaded`: a boundary region puts a pressure on a lumen's opening, so the walls carry the
 // pressure difference between the lumen and the fluid around it.
 void read_immersed_boundary(const Node& fluid, FluidSetup& s, const std::filesystem::path& base_dir,
-                            bool loaded) {
+                            bool loaded, bool coupled) {
   const std::optional<Node> ib = fluid.optional_child("immersed_boundary");
   const std::vector<Node> effects = fluid.list("effects");
-  if (!ib && effects.empty()) return;
-  UROSIM_CHECK(!effects.empty(), fluid.path_of("immersed_boundary"),
+  if (!ib && effects.empty() && !coupled) return;
+  UROSIM_CHECK(!effects.empty() || coupled, fluid.path_of("immersed_boundary"),
                ": no wall to hold; name one under fluid.effects (rigid_wall, prescribed_wall)");
+  // The coupled wall is the solid's lumen; a fluid wall beside it would share its forcing.
+  UROSIM_CHECK(effects.empty() || !coupled, fluid.path_of("effects"),
+               ": a coupled scene's wall is the solid's (solid:); fluid walls are for scenes "
+               "without one");
   IbOptions o;
   std::string method = "auto";
   if (ib) {
@@ -145,7 +149,7 @@ void read_immersed_boundary(const Node& fluid, FluidSetup& s, const std::filesys
   // about 1% an iteration): a wall that moves, or one that holds a pressure difference (the IB
   // tube with 1 Ba on its lumen's opening: the loop at its cap of 100 with 66% slip; the CG 18
   // iterations, README).
-  bool normal_load = loaded;
+  bool normal_load = loaded || coupled;  // the solid's wall moves
   for (const Wall& w : s.walls)
     normal_load = normal_load || w.moves();
   o.method = method == "auto" ? (normal_load && !o.single_pass && !o.half_distribution
@@ -233,7 +237,8 @@ FluidSetup read_fluid_setup(const Node& root, int ranks, const std::filesystem::
   for (const auto& face : boundaries)
     for (const auto& e : face)
       lumen_regions = lumen_regions || e.region.shape == Region::Shape::kLumen;
-  read_immersed_boundary(fluid, s, base_dir, lumen_regions);
+  s.coupled = root.optional_child("solid").has_value();
+  read_immersed_boundary(fluid, s, base_dir, lumen_regions, s.coupled);
   std::vector<std::function<bool(const std::array<double, 3>&)>> lumens;
   for (const Wall& w : s.walls)
     if (!w.moves())

@@ -57,8 +57,11 @@ struct FluidSetup {
   std::unique_ptr<BoundaryConditions> boundaries;
   StepOptions step;  ///< the pressure solver and the viscous scheme
   InitialCondition initial;
-  /// fluid.immersed_boundary, present when fluid.effects names a wall.
+  /// fluid.immersed_boundary, present when fluid.effects names a wall or the scene is coupled.
   std::optional<IbOptions> ib;
+  /// The scene has a solid: block: the fluid is one side of the coupled run, its wall the
+  /// solid's lumen.
+  bool coupled = false;
   double retraction = 0;    ///< the points' move into the wall, a share of the smallest h
   std::vector<Wall> walls;  ///< fluid.effects: rigid_wall, prescribed_wall
 

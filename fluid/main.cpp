@@ -22,7 +22,10 @@
 #include "common/log.hpp"
 #include "common/scene.hpp"
 #include "common/summary.hpp"
+#include "coupler/coupling_options.hpp"
+#include "coupler/partner_watch.hpp"
 #include "fluid/checkpoint.hpp"
+#include "fluid/coupled_wall.hpp"
 #include "fluid/derived_fields.hpp"
 #include "fluid/fluid_setup.hpp"
 #include "fluid/grid_writer.hpp"
@@ -203,7 +206,13 @@ struct SavedState {
   }
 };
 
-int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out) {
+/// A scene with a solid: block is one side of the coupled run, launched with its partner.
+bool coupled_scene(const CommandLine& args) {
+  return Scene::load(args.scene, args.overrides).root().optional_child("solid").has_value();
+}
+
+int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out,
+        const coupler::Partner* partner) {
   const double t_start = wall_now();
   int rank = 0, size = 1;
   MPI_Comm_rank(comm, &rank);
@@ -216,9 +225,16 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
   summary = Summary(scene.name());
   const Node root = scene.root();
   root.has("scene");
-  root.has("coupling");
   root.has("solid");
+  std::optional<coupler::CouplingOptions> coupling;
+  if (partner) coupling = coupler::read_coupling(root);
+  root.has("coupling");
   FluidSetup s = read_fluid_setup(root, size, scene.file().parent_path());
+  UROSIM_CHECK(!partner || s.dt, "time.fluid_dt: a coupled run takes a fixed step (a whole ",
+               "number of solid steps); give a value, not auto");
+  UROSIM_CHECK(!partner || (s.max_steps == 0 && !s.steady), "time: a coupled run ends at ",
+               "time.end, where the solid ends it; max_steps and steady_tolerance are for ",
+               "fluid-only scenes");
   if (auto o = root.optional_child("output")) {
     o->has("dir");
     o->done();
@@ -247,7 +263,16 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
   }
   // The walls, when the scene names any: only then the points, the kernel's ghosts, the loop.
   std::unique_ptr<ImmersedWalls> walls;
-  if (s.ib) walls = std::make_unique<ImmersedWalls>(ns, *s.ib, std::move(s.walls));
+  if (s.ib && !partner) walls = std::make_unique<ImmersedWalls>(ns, *s.ib, std::move(s.walls));
+  // Coupled: the solid's lumen is the wall; the solid learns which rank owns which cells.
+  std::unique_ptr<coupler::FluidParticipant> participant;
+  std::unique_ptr<CoupledWall> coupled;
+  if (partner) {
+    participant = std::make_unique<coupler::FluidParticipant>(*partner);
+    participant->initialize(ownership(s.grid, dec));
+    coupled = std::make_unique<CoupledWall>(ns, *s.ib, *participant,
+                                            coupling->scheme == coupler::Scheme::kImplicit);
+  }
   const double h_min = std::min({s.grid.h(0), s.grid.h(1), s.grid.h(2)});
   // A wall may move at most one cell a step: the kernel then still overlaps its last place.
   const double wall_limit = walls && walls->max_wall_speed() > 0
@@ -397,7 +422,11 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
                                              s.grid.upper[walls->walls()[0].along()])
                                     : 0.0;
   Progress progress(s.end_time, "t");
-  while (ns.state().time < s.end_time * (1 - 1e-12)) {
+  // Coupled, the solid's word ends the run; each step stands once the next word is not a repeat.
+  coupler::WindowAction word = coupled ? coupled->receive() : coupler::WindowAction::kStep;
+  long coupled_points = coupled ? coupled->points() : 0;
+  while (coupled ? word != coupler::WindowAction::kFinish
+                 : ns.state().time < s.end_time * (1 - 1e-12)) {
     if (s.max_steps > 0 && steps >= s.max_steps) break;
     const StepLimits lim = ns.limits();
     double dt = 0;
@@ -420,10 +449,18 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
       if (prev > 0) dt = std::min(dt, 1.2 * prev);
       if (prev > 0 && ns.crank_nicolson() && dt >= prev && dt < 1.2 * prev) dt = prev;
     }
-    dt = std::min(dt, s.end_time - ns.state().time);
+    if (!coupled) dt = std::min(dt, s.end_time - ns.state().time);
     save();
     const double t0 = wall_now();
-    if (walls) {
+    if (coupled) {
+      IbStepResult r;
+      do {
+        r = coupled->step(dt);
+        word = coupled->receive();
+      } while (word == coupler::WindowAction::kRepeat);
+      last = r.pressure;
+      ib_stats.add(r);
+    } else if (walls) {
       const IbStepResult r = walls->step(dt);
       last = r.pressure;
       ib_stats.add(r);
@@ -472,8 +509,9 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
       if (vmax > 0 && change / vmax < *s.steady) steady = true;
     }
     const double t = ns.state().time;
-    const bool end =
-        steady || t >= s.end_time * (1 - 1e-12) || (s.max_steps > 0 && steps >= s.max_steps);
+    const bool end = coupled ? word == coupler::WindowAction::kFinish
+                             : steady || t >= s.end_time * (1 - 1e-12) ||
+                                   (s.max_steps > 0 && steps >= s.max_steps);
     if (t >= next_series - 1e-12 * dt || end) {
       record(dt);
       while (next_series <= t + 1e-12 * dt)
@@ -507,6 +545,15 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out)
   if (walls) {
     figures.slip = walls->max_slip();
     ib_stats.report(*walls, s, summary);
+  }
+  if (coupled) {
+    summary.set("coupling", "ib_points", coupled_points);
+    summary.set("coupling", "fluid_repeats", coupled->repeats());
+    summary.set("coupling", "slip_at_end", coupled->max_slip());
+    const auto f = coupled->force_on_wall();
+    summary.result("force_on_wall_x", f[0]);
+    summary.result("force_on_wall_y", f[1]);
+    summary.result("force_on_wall_z", f[2]);
   }
   if (lumen) lumen->report(ns, summary, leader ? out / "lumen_sections.csv" : fs::path());
   for (const auto& name : s.verifications)
@@ -587,21 +634,30 @@ int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);
   HYPRE_Init();
   MPI_Comm comm = MPI_COMM_NULL, errors = MPI_COMM_NULL;
-  MPI_Comm_dup(MPI_COMM_WORLD, &comm);
-  MPI_Comm_dup(MPI_COMM_WORLD, &errors);
   int rank = 0, size = 1;
-  MPI_Comm_rank(comm, &rank);
-  MPI_Comm_size(comm, &size);
-  set_log_prefix(size > 1 ? cat("[fluid ", rank, "] ") : "[fluid] ");
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  set_log_prefix("[fluid] ");
   Summary summary("unknown");
   fs::path out;
   const double t0 = wall_now();
   int status = 0;
   CommandLine args;
+  std::optional<coupler::Partner> partner;
   try {
+    // Until the ranks are known every rank fails alike (the command line, the scene, the
+    // partner's handshake), so none waits on another.
     args = parse_command_line("fluid", argc, argv);
     out = out_dir(args, nullptr);
-    status = run(args, comm, summary, out);
+    if (coupled_scene(args)) {
+      coupler::watch_partner(coupler::Role::kFluid);
+      partner.emplace(coupler::Role::kFluid, Scene::load(args.scene, args.overrides).hash());
+    }
+    MPI_Comm_dup(partner ? partner->local() : MPI_COMM_WORLD, &comm);
+    MPI_Comm_dup(comm, &errors);
+    MPI_Comm_rank(comm, &rank);
+    MPI_Comm_size(comm, &size);
+    set_log_prefix(size > 1 ? cat("[fluid ", rank, "] ") : "[fluid] ");
+    status = run(args, comm, summary, out, partner ? &*partner : nullptr);
     summary.set_ok();
   } catch (const InputError& e) {
     summary.set_failed(e.what());
@@ -613,19 +669,29 @@ int main(int argc, char** argv) {
     summary.set_failed(e.what());
     status = 1;
   }
-  const bool together = status == 0 || all_failed(errors, 10.0);
+  const bool together = status == 0 || errors == MPI_COMM_NULL || all_failed(errors, 10.0);
   summary.set_wall_seconds(wall_now() - t0);
   summary.set("peak_memory_mb", "fluid", peak_memory_mb());
   if (status != 0 && (rank == 0 || !together))
     std::fprintf(stderr, "fluid: error: %s\n", summary.yaml()["error"].as<std::string>().c_str());
+  const char* name = partner ? "summary.fluid.yaml" : "summary.yaml";
   if (!out.empty() && (rank == 0 || !together)) {
     std::error_code ec;
     fs::create_directories(out, ec);
-    summary.write(out / "summary.yaml");
+    summary.write(out / name);
   }
+  // Coupled: a failure leaves the solid in an exchange, so the job ends (its handler names us);
+  // at a clean end the leader merges both sides' summaries once the solid's is written.
+  if (status != 0 && partner) coupler::abort_job(status);
   if (!together) MPI_Abort(MPI_COMM_WORLD, status);
-  MPI_Comm_free(&errors);
-  MPI_Comm_free(&comm);
+  if (partner) {
+    MPI_Barrier(partner->inter());
+    if (rank == 0 && !out.empty())
+      merge_summaries(out / "summary.fluid.yaml", out / "summary.solid.yaml", out / "summary.yaml");
+  }
+  if (errors != MPI_COMM_NULL) MPI_Comm_free(&errors);
+  if (comm != MPI_COMM_NULL) MPI_Comm_free(&comm);
+  partner.reset();
   HYPRE_Finalize();
   MPI_Finalize();
   return status;

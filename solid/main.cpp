@@ -5,6 +5,7 @@
 ///   ./run configs/thick_tube_linear.yaml
 ///   ./run configs/thick_tube_linear.yaml --set solid.effects.0.fixed_nodes.components=xy
 ///   build/solid/solid configs/single_element_uniaxial.yaml --out out/uniaxial
+#include <mpi.h>
 #include <omp.h>
 
 #include <algorithm>
@@ -21,6 +22,11 @@
 #include "common/log.hpp"
 #include "common/scene.hpp"
 #include "common/summary.hpp"
+#include "coupler/coupling_options.hpp"
+#include "coupler/partner_watch.hpp"
+#include "coupler/solid_participant.hpp"
+#include "solid/coupled_march.hpp"
+#include "solid/effects/fluid_load.hpp"
 #include "solid/effects/registry.hpp"
 #include "solid/mesh_outputs.hpp"
 #include "solid/solid_setup.hpp"
@@ -53,7 +59,12 @@ void write_fields(TetFieldWriter& writer, const SolidSolver& solver) {
                 {"shear_modulus", 1, f.shear_modulus}});
 }
 
-int run(const Args& args, Summary& summary, fs::path& out) {
+/// A scene with a fluid: block is one side of the coupled run, launched with its partner.
+bool coupled_scene(const Args& args) {
+  return Scene::load(args.scene, args.overrides).root().optional_child("fluid").has_value();
+}
+
+int run(const Args& args, Summary& summary, fs::path& out, const coupler::Partner* partner) {
   const double t_start = wall_now();
   // 1. The scene, with overrides, checked key by key.
   const Scene scene = Scene::load(args.scene, args.overrides);
@@ -70,8 +81,16 @@ int run(const Args& args, Summary& summary, fs::path& out) {
   // outputs (probes, observation node, smoothing, snapshots) are read first, from the same root,
   // so the output block's done() knows them.
   UreterOutputOptions ureter_output = read_ureter_output(root);
+  std::optional<double> fluid_dt;
+  std::optional<coupler::CouplingOptions> coupling;
+  if (partner) {
+    fluid_dt = root.child("time").quantity("fluid_dt", Dim::time);
+    coupling = coupler::read_coupling(root);
+  }
   SolidSetup setup = read_solid_setup(scene, root);
   root.done();
+  UROSIM_CHECK(!partner || !setup.quasi_static, "solid.solve.mode: quasi_static has no time to ",
+               "couple; a coupled run is dynamic");
   // A mesh with section rings samples them (rings.csv): by default every 1 ms of a dynamic run.
   if (!setup.mesh.rings.empty() && !setup.quasi_static && setup.series_every == 0)
     setup.series_every = 1e-3;
@@ -111,8 +130,15 @@ int run(const Args& args, Summary& summary, fs::path& out) {
   const double limit = std::min(model.stable_time_step(c_mass), effects_limit);
   const TimeStepControl step_control(model, effects_limit, setup.safety, c_mass,
                                      !setup.quasi_static && !setup.dt);
-  const double dt =
-      setup.dt.value_or(step_control.adaptive() ? step_control.initial() : setup.safety * limit);
+  UROSIM_CHECK(!partner || !step_control.adaptive(), "solid.material: a modulus table's adaptive ",
+               "step does not fit the coupling's fixed substeps; give time.solid_dt");
+  // Coupled: the window of fluid_dt in N whole substeps at or below the stable step.
+  std::optional<coupler::CouplingClock> clock;
+  if (partner)
+    clock.emplace(*fluid_dt, setup.dt.value_or(setup.safety * limit), coupling->substeps);
+  const double dt = clock ? clock->solid_dt()
+                          : setup.dt.value_or(step_control.adaptive() ? step_control.initial()
+                                                                      : setup.safety * limit);
   UROSIM_CHECK(step_control.adaptive() || dt <= limit, "time.solid_dt: ", dt,
                " s is above the stable limit ", limit,
                " s of this mesh and material (smallest altitude ", model.min_altitude(),
@@ -130,6 +156,27 @@ int run(const Args& args, Summary& summary, fs::path& out) {
   log_info("solid: ", model.num_tets(), " tets, ", model.num_nodes(), " nodes, dt ", dt,
            " s (limit ", limit, " s), ", setup.threads, " thread(s)");
 
+  // Coupled: the fluid's grid sizes the lumen's IB points (or solid.ib_points.h), whose forces
+  // the fluid load spreads to the lumen's nodes.
+  std::optional<coupler::SolidParticipant> participant;
+  geometry::IbPointSet points;
+  std::vector<int> lumen_nodes;
+  FluidLoad* fluid_load = nullptr;
+  if (partner) {
+    participant.emplace(*partner, *coupling, *clock);
+    const auto& h = participant->connect().spacing();
+    points =
+        lumen_ib_points(model.mesh(), setup.ib_points_h.value_or(std::min({h[0], h[1], h[2]})));
+    lumen_nodes = lumen_grid(model.mesh()).node;
+    auto load = std::make_unique<FluidLoad>(points, lumen_nodes, participant->history());
+    fluid_load = load.get();
+    effects.push_back(std::move(load));
+    participant->initialize(points.id, points.area, points.x);
+    summary.set("resolution", "ib_points", points.size());
+    log_info("solid: coupled, ", points.size(), " IB points, ", clock->substeps(), " substeps of ",
+             dt, " s a fluid step of ", clock->fluid_dt(), " s");
+  }
+
   SolidSolver solver(model, std::move(effects), dt);
   solver.set_mass_damping(c_mass);
 
@@ -137,7 +184,9 @@ int run(const Args& args, Summary& summary, fs::path& out) {
   std::vector<int> tets;
   for (const auto& t : model.mesh().tets)
     tets.insert(tets.end(), t.begin(), t.end());
-  TetFieldWriter fields(out, "fields", model.num_nodes(), tets);
+  // Coupled, the fluid's files take the plain names; the solid's carry its own.
+  const std::string prefix = partner ? "solid_" : "";
+  TetFieldWriter fields(out, prefix + "fields", model.num_nodes(), tets);
   UreterDiagnostics ureter(model.mesh(), std::move(ureter_output));
   ureter.open(out);
   std::vector<std::string> columns({"time_s", "kinetic_energy", "external_work", "damping_work",
@@ -145,7 +194,7 @@ int run(const Args& args, Summary& summary, fs::path& out) {
                                     "max_equivalent_strain", "shear_modulus_at_max_strain",
                                     "internal_work"});
   if (ureter.observe_node() >= 0) columns.push_back("von_mises_observe_node");
-  CsvWriter series(out / "series.csv", columns);
+  CsvWriter series(out / (prefix + "series.csv"), columns);
   write_fields(fields, solver);
   double next_fields = setup.fields_every, next_series = 0;
   long last_fields_step = 0;
@@ -216,6 +265,17 @@ int run(const Args& args, Summary& summary, fs::path& out) {
       throw RunError(cat("solid: dynamic relaxation did not converge in ", r.steps,
                          " steps (out-of-balance ", r.residual_ratio,
                          " of the external force); raise solid.solve.max_steps"));
+  } else if (partner) {
+    Progress progress(setup.end_time, "t");
+    const CoupledMarchFigures figures =
+        march_coupled(solver, *fluid_load, points, lumen_nodes, *participant, *clock,
+                      setup.end_time, setup.relaxation.ramp, [&](const SolidSolver& s) {
+                        record(s);
+                        progress.update(s.state().time, s.state().step);
+                      });
+    progress.finish(solver.state().time, solver.state().step);
+    summary.set("solve", "mode", std::string("dynamic"));
+    report_coupling(*coupling, *clock, participant->stats(), figures, summary);
   } else {
     Progress progress(setup.end_time, "t");
     const double ramp = setup.relaxation.ramp;
@@ -265,8 +325,8 @@ int run(const Args& args, Summary& summary, fs::path& out) {
   summary.set("cost", "ns_per_element_step",
               1e9 * solver.timers().total("internal_forces") /
                   std::max(1.0, static_cast<double>(solver.state().step) * model.num_tets()));
-  summary.set("files", "fields", std::string("fields.xdmf"));
-  summary.set("files", "series", std::string("series.csv"));
+  summary.set("files", partner ? "solid_fields" : "fields", prefix + "fields.xdmf");
+  summary.set("files", partner ? "solid_series" : "series", prefix + "series.csv");
   if (!ureter.options().probes.empty()) summary.set_list("files", "plots", plot_probes(out));
   return 0;
 }
@@ -280,10 +340,18 @@ int main(int argc, char** argv) {
   const double t0 = wall_now();
   int status = 0;
   Args args;
+  bool mpi = false;
+  std::optional<coupler::Partner> partner;
   try {
     args = parse_command_line("solid", argc, argv);
     out = out_dir(args, nullptr);
-    status = run(args, summary, out);
+    if (coupled_scene(args)) {
+      MPI_Init(&argc, &argv);
+      mpi = true;
+      coupler::watch_partner(coupler::Role::kSolid);
+      partner.emplace(coupler::Role::kSolid, Scene::load(args.scene, args.overrides).hash());
+    }
+    status = run(args, summary, out, partner ? &*partner : nullptr);
     summary.set_ok();
   } catch (const InputError& e) {
     summary.set_failed(e.what());
@@ -302,7 +370,15 @@ int main(int argc, char** argv) {
   if (!out.empty()) {
     std::error_code ec;
     fs::create_directories(out, ec);
-    summary.write(out / "summary.yaml");
+    summary.write(out / (mpi ? "summary.solid.yaml" : "summary.yaml"));
+  }
+  if (mpi) {
+    // A failure mid-run leaves the fluid in an exchange: end the job (its handler names us). At
+    // a clean end the fluid's leader merges the summaries once this one is written.
+    if (status != 0 && partner) coupler::abort_job(status);
+    if (partner) MPI_Barrier(partner->inter());
+    partner.reset();
+    MPI_Finalize();
   }
   return status;
 }

@@ -48,7 +48,8 @@ bool run_fluid(const Partner& partner) {
       const RoutedPoint& p = points[k];
       const double id = static_cast<double>(p.id);
       ok = ok && own.owner(p.x) == rank && (k == 0 || points[k - 1].id < p.id) &&
-           p.v == std::array<double, 3>{id, -id, 2 * id} && p.area == 0.01 * id;
+           p.v == std::array<double, 3>{id, -id, 2 * id} && p.area == 0.01 * id &&
+           p.f == std::array<double, 3>{3 * id, 0.5 * id, -id};
       forces.push_back(force_of(p));
     }
     long mine = static_cast<long>(points.size()), all = 0;
@@ -76,7 +77,8 @@ bool run_solid(const Partner& partner, bool outside) {
                         {std::fmod(0.37 * d + 2.5 * round, 8.0), std::fmod(0.11 * d, 4.0),
                          std::fmod(0.23 * d, 4.0)},
                         {d, -d, 2 * d},
-                        0.01 * d});
+                        0.01 * d,
+                        {3 * d, 0.5 * d, -d}});
     }
     if (outside && round == 1 && rank == ranks - 1) points.back().x[0] = 9.0;
     router.send_points(own, points);

@@ -1,0 +1,26 @@
+#include "coupler/fluid_participant.hpp"
+
+#include "common/error.hpp"
+
+namespace urosim::coupler {
+
+WindowAction FluidParticipant::receive(std::vector<RoutedPoint>& points) {
+  int word = 0;
+  MPI_Bcast(&word, 1, MPI_INT, 0, partner_.inter());
+  UROSIM_CHECK(word >= 1 && word <= 3, "coupler: the solid sent ", word,
+               " where a window's word (1 step, 2 repeat, 3 finish) was due");
+  const auto action = static_cast<WindowAction>(word);
+  if (action != WindowAction::kFinish) points = router_.receive_points();
+  return action;
+}
+
+void FluidParticipant::send_forces(const std::vector<std::array<double, 3>>& on_wall,
+                                   const std::array<double, 3>& spread) {
+  double total[3] = {-spread[0], -spread[1], -spread[2]};  // on the wall
+  int rank = 0;
+  MPI_Comm_rank(partner_.local(), &rank);
+  MPI_Bcast(total, 3, MPI_DOUBLE, rank == 0 ? MPI_ROOT : MPI_PROC_NULL, partner_.inter());
+  router_.send_forces(on_wall);
+}
+
+}  // namespace urosim::coupler

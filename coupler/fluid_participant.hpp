@@ -1,0 +1,32 @@
+#pragma once
+/// The fluid's side of the coupled run (preCICE-style: initialize, then per exchange receive the
+/// points and what to do with them, step, send the forces). The solid decides each exchange
+/// (window_action.hpp): kStep, the last step stands and the next window's is due; kRepeat, the
+/// implicit scheme wants the window again from its start; kFinish, the run is over.
+#include <array>
+#include <vector>
+
+#include "coupler/point_router.hpp"
+#include "coupler/window_action.hpp"
+
+namespace urosim::coupler {
+
+class FluidParticipant {
+ public:
+  explicit FluidParticipant(const Partner& partner) : partner_(partner), router_(partner) {}
+  /// Collective: the fluid's ownership to the solid.
+  void initialize(const Ownership& ownership) { send_ownership(partner_, ownership); }
+  /// Collective: the solid's word and, unless kFinish, this rank's points (ascending by id).
+  WindowAction receive(std::vector<RoutedPoint>& points);
+  /// Collective: each received point's force on the wall (dyn), in receive()'s order. `spread`:
+  /// the total force the fluid's forcing put on the fluid in the step (dyn, over all ranks); it
+  /// goes first, so the solid checks that what arrives is what the fluid felt, reversed.
+  void send_forces(const std::vector<std::array<double, 3>>& on_wall,
+                   const std::array<double, 3>& spread);
+
+ private:
+  const Partner& partner_;
+  PointRouter router_;
+};
+
+}  // namespace urosim::coupler

@@ -1,0 +1,157 @@
+#include "coupler/solid_participant.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/error.hpp"
+
+namespace urosim::coupler {
+
+namespace {
+
+constexpr double kAtRestFloor = 1e-3;  // of the fluid's smallest cell: the scale of a still wall
+
+int leader_root(MPI_Comm local) {
+  int rank = 0;
+  MPI_Comm_rank(local, &rank);
+  return rank == 0 ? MPI_ROOT : MPI_PROC_NULL;
+}
+
+double max_all(double v, MPI_Comm comm) {
+  double out = 0;
+  MPI_Allreduce(&v, &out, 1, MPI_DOUBLE, MPI_MAX, comm);
+  return out;
+}
+
+}  // namespace
+
+SolidParticipant::SolidParticipant(const Partner& partner, const CouplingOptions& options,
+                                   const CouplingClock& clock)
+    : partner_(partner),
+      options_(options),
+      clock_(clock),
+      router_(partner),
+      history_(options.scheme == Scheme::kExplicit ? options.extrapolation : 0),
+      aitken_(options.relaxation) {
+  int ranks = 1;
+  MPI_Comm_size(partner.local(), &ranks);
+  // Aitken's factor is a dot product over every point: one rank holds them all.
+  UROSIM_CHECK(options.scheme == Scheme::kExplicit || ranks == 1, "coupling.scheme: implicit ",
+               "takes the solid on one rank (launched on ", ranks, "); use solid.threads");
+}
+
+const Ownership& SolidParticipant::connect() {
+  ownership_ = receive_ownership(partner_);
+  return *ownership_;
+}
+
+void SolidParticipant::initialize(std::vector<long> ids, std::vector<double> areas,
+                                  const std::vector<double>& x) {
+  UROSIM_CHECK(x.size() == 3 * ids.size() && areas.size() == ids.size(), "coupler: ", ids.size(),
+               " point ids, ", areas.size(), " areas and ", x.size(), " coordinates");
+  UROSIM_CHECK(ownership_, "coupler: initialize() before connect()");
+  ids_ = std::move(ids);
+  areas_ = std::move(areas);
+  x_ref_ = x_start_ = x;
+  f_start_.assign(x.size(), 0.0);
+  f_end_ = f_start_;
+  history_.begin_window(f_start_);
+}
+
+void SolidParticipant::send(WindowAction action, const std::vector<double>& x) {
+  int word = static_cast<int>(action);
+  MPI_Bcast(&word, 1, MPI_INT, leader_root(partner_.local()), partner_.inter());
+  if (action == WindowAction::kFinish) return;
+  ++stats_.iterations;
+  const double dt = clock_.fluid_dt();
+  std::vector<RoutedPoint> points(ids_.size());
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    RoutedPoint& q = points[p];
+    q.id = ids_[p];
+    q.area = areas_[p];
+    for (int d = 0; d < 3; ++d) {
+      q.x[d] = x[3 * p + d];
+      q.v[d] = (x[3 * p + d] - x_start_[3 * p + d]) / dt;
+      q.f[d] = f_end_[3 * p + d];  // the fluid's latest: the forcing loop's start
+    }
+  }
+  router_.send_points(*ownership_, points);
+}
+
+void SolidParticipant::receive() {
+  // The fluid's leader says what its points carry in all (dyn on the wall), before the forces.
+  double total[3] = {0, 0, 0};
+  MPI_Bcast(total, 3, MPI_DOUBLE, 0, partner_.inter());
+  const auto forces = router_.receive_forces();
+  double sum[3] = {0, 0, 0}, largest = 0;
+  for (std::size_t p = 0; p < forces.size(); ++p)
+    for (int d = 0; d < 3; ++d) {
+      f_end_[3 * p + d] = forces[p][d];
+      sum[d] += forces[p][d];
+      largest = std::max(largest, std::abs(forces[p][d]));
+    }
+  double all[3] = {0, 0, 0};
+  MPI_Allreduce(sum, all, 3, MPI_DOUBLE, MPI_SUM, partner_.local());
+  largest = max_all(largest, partner_.local());
+  double off = 0, scale = largest;
+  for (int d = 0; d < 3; ++d) {
+    off = std::max(off, std::abs(all[d] - total[d]));
+    scale = std::max(scale, std::abs(total[d]));
+  }
+  if (scale > 0) stats_.spread_mismatch = std::max(stats_.spread_mismatch, off / scale);
+}
+
+bool SolidParticipant::advance(const std::vector<double>& x_end) {
+  UROSIM_CHECK(x_end.size() == x_start_.size(), "coupler: ", x_end.size(), " coordinates for ",
+               x_start_.size());
+  const auto finish_window = [&] {
+    history_.begin_window(f_end_);  // F_n+1 starts the next window
+    x_start_ = x_end;
+    ++stats_.windows;
+    stats_.max_iterations = std::max(stats_.max_iterations, iteration_);
+    iteration_ = 0;
+    aitken_.begin_window();
+    return true;
+  };
+  if (options_.scheme == Scheme::kExplicit) {
+    send(WindowAction::kStep, x_end);
+    receive();
+    iteration_ = 1;
+    return finish_window();
+  }
+  if (iteration_ > 0) {
+    // The solid's answer to the fluid's force for X~: how far the estimate still is from it,
+    // over the largest displacement from the start (a wall at rest: a thousandth of a cell).
+    double r = 0, moved = 0;
+    for (std::size_t i = 0; i < x_end.size(); ++i) {
+      r = std::max(r, std::abs(x_end[i] - x_estimate_[i]));
+      moved = std::max(moved, std::abs(x_end[i] - x_ref_[i]));
+    }
+    const auto& h = ownership_->spacing();
+    const double floor = kAtRestFloor * std::min({h[0], h[1], h[2]});
+    const double residual =
+        max_all(r, partner_.local()) / std::max(max_all(moved, partner_.local()), floor);
+    if (residual < options_.tolerance || iteration_ >= options_.max_iterations) {
+      if (residual >= options_.tolerance) ++stats_.capped;
+      stats_.last_residual = residual;
+      stats_.max_residual = std::max(stats_.max_residual, residual);
+      // The fluid's last step (for X~) stands: the next message says so.
+      return finish_window();
+    }
+    aitken_.relax(x_estimate_, x_end);
+    send(WindowAction::kRepeat, x_estimate_);
+  } else {
+    x_estimate_ = x_end;  // the first estimate: the solid under the held force
+    send(WindowAction::kStep, x_estimate_);
+  }
+  receive();
+  history_.set_estimate(f_end_);
+  ++iteration_;
+  return false;
+}
+
+void SolidParticipant::finalize() {
+  send(WindowAction::kFinish, {});
+}
+
+}  // namespace urosim::coupler

@@ -1,0 +1,78 @@
+#pragma once
+/// The solid's side of the coupled run (preCICE-style: initialize, advance, finalize). Per
+/// window t_n -> t_n+1 the solid takes its N substeps under history(), then advance() gives the
+/// coupler the IB points' positions at t_n+1:
+/// - explicit: they go to the fluid with the velocity (X_n+1 - X_n) / dt (the window's mean,
+///   which moves the fluid's wall by exactly the solid's displacement), the fluid's force at
+///   t_n+1 comes back and loads the next window, held or extrapolated;
+/// - implicit: the solid's positions G(X~) for the fluid's last estimate X~ are relaxed by
+///   Aitken into the next estimate, until |G(X~) - X~| falls below the tolerance times the
+///   window's largest displacement from the start (or a cap); until then advance() returns
+///   false and the solid restores its state at t_n and runs the window again under the force
+///   interpolated between F_n and the fluid's latest.
+#include <optional>
+#include <vector>
+
+#include "coupler/aitken_relaxation.hpp"
+#include "coupler/coupling_clock.hpp"
+#include "coupler/coupling_options.hpp"
+#include "coupler/force_history.hpp"
+#include "coupler/point_router.hpp"
+#include "coupler/window_action.hpp"
+
+namespace urosim::coupler {
+
+/// Per run: how the windows went.
+struct WindowStats {
+  long windows = 0;
+  long iterations = 0;         ///< fluid steps taken, over all windows
+  int max_iterations = 0;      ///< in one window
+  long capped = 0;             ///< implicit windows that stopped at max_iterations
+  double last_residual = 0;    ///< implicit: |G(X~) - X~| over the scale when the window ended
+  double max_residual = 0;     ///< implicit: the largest of those
+  double spread_mismatch = 0;  ///< max over windows of |sum F - total the fluid spread| / |.|
+};
+
+class SolidParticipant {
+ public:
+  SolidParticipant(const Partner& partner, const CouplingOptions& options,
+                   const CouplingClock& clock);
+  /// Collective: the fluid's ownership (its grid and ranks), which sizes the IB points.
+  const Ownership& connect();
+  /// The points at t_0, at rest: `ids` and `areas` are kept; `x` is 3 per point (cm).
+  void initialize(std::vector<long> ids, std::vector<double> areas, const std::vector<double>& x);
+  /// The window's force on the wall at the points (3 per point, dyn): FluidLoad samples it.
+  const ForceHistory& history() const { return history_; }
+  /// The window under way (0 first).
+  long window() const { return stats_.windows; }
+  /// After the window's substeps: the points at t_n+1 (3 per point, cm). Collective.
+  /// @return true when the window is done; false: restore the state saved at t_n and run the
+  ///   window's substeps again.
+  bool advance(const std::vector<double>& x_end);
+  /// Collective: tells the fluid the run is over (after a completed window).
+  void finalize();
+  /// The force at the points at the last window's end (3 per point, dyn on the wall).
+  const std::vector<double>& last_force() const { return f_end_; }
+  const WindowStats& stats() const { return stats_; }
+  const Ownership& fluid_ownership() const { return *ownership_; }
+
+ private:
+  void send(WindowAction action, const std::vector<double>& x);
+  void receive();  // into f_end_
+
+  const Partner& partner_;
+  CouplingOptions options_;
+  CouplingClock clock_;
+  std::optional<Ownership> ownership_;  // from initialize()
+  PointRouter router_;
+  ForceHistory history_;
+  AitkenRelaxation aitken_;
+  std::vector<long> ids_;
+  std::vector<double> areas_;
+  std::vector<double> x_ref_, x_start_, x_estimate_;  // t_0, t_n, the fluid's current X~
+  std::vector<double> f_start_, f_end_;  // the fluid's force at t_n and its latest at t_n+1
+  int iteration_ = 0;                    // in this window
+  WindowStats stats_;
+};
+
+}  // namespace urosim::coupler

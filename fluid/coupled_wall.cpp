@@ -1,0 +1,123 @@
+#include "fluid/coupled_wall.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/error.hpp"
+#include "fluid/ghost_exchange.hpp"
+
+namespace urosim::fluid {
+
+CoupledWall::CoupledWall(NavierStokes& ns, IbOptions options,
+                         coupler::FluidParticipant& participant, bool implicit)
+    : ns_(ns), ib_(ns, options), participant_(participant), implicit_(implicit) {}
+
+coupler::WindowAction CoupledWall::receive() {
+  std::vector<coupler::RoutedPoint> routed;
+  const coupler::WindowAction action = participant_.receive(routed);
+  if (action == coupler::WindowAction::kFinish) return action;
+  if (action == coupler::WindowAction::kRepeat) {
+    ns_.state() = saved_;
+    ++repeats_;
+  } else if (implicit_) {
+    saved_ = ns_.state();
+  }
+  const Grid& g = ns_.grid();
+  const double cube = std::cbrt(g.cell_volume()), rho = ns_.properties().density;
+  std::vector<IbPoint> pts(routed.size());
+  std::vector<long> ids(routed.size());
+  std::vector<std::array<double, 3>> v(routed.size()), f(routed.size());
+  area_.resize(routed.size());
+  for (std::size_t p = 0; p < routed.size(); ++p) {
+    const auto& r = routed[p];
+    pts[p].x = r.x;
+    pts[p].volume = r.area * cube;
+    UROSIM_CHECK(pts[p].volume > 0, "coupler: IB point ", r.id, " has area ", r.area,
+                 " cm2; every point's must be > 0");
+    ids[p] = r.id;
+    v[p] = r.v;
+    area_[p] = r.area;
+    // On the wall (dyn) to the forcing's per unit mass on the fluid (cm/s2).
+    for (int d = 0; d < 3; ++d)
+      f[p][d] = -r.f[d] / (rho * pts[p].volume);
+  }
+  ib_.set_points(std::move(pts), std::move(ids), std::move(v), std::move(f));
+  return action;
+}
+
+std::vector<std::array<double, 3>> CoupledWall::felt_forces() const {
+  const Decomposition& dec = ns_.decomposition();
+  const IbTransfer& transfer = ib_.transfer();
+  const int ghosts = delta_ghosts(transfer.kernel());
+  const auto& pts = ib_.points();
+  const auto felt = [&](std::span<const std::array<double, 3>> values) {
+    std::array<PatchField, 3> f;
+    for (int c = 0; c < 3; ++c)
+      f[c] = PatchField(centred_boxes(dec, face_centring(c)), ghosts);
+    transfer.spread(pts, values, f);
+    for (int c = 0; c < 3; ++c)
+      GhostExchange(dec, face_centring(c), ghosts).fill(f[c]);
+    std::vector<std::array<double, 3>> out(pts.size());
+    transfer.interpolate(f, pts, out);
+    return out;
+  };
+  const auto& raw = ib_.point_forces();
+  std::vector<std::array<double, 3>> out = felt(raw);
+  const std::vector<std::array<double, 3>> one(pts.size(), {1.0, 1.0, 1.0});
+  const std::vector<std::array<double, 3>> weight = felt(one);
+  // The filter keeps what the fluid feels; a uniform shift then gives back the spread total
+  // exactly, so what the wall carries is what the fluid felt, reversed.
+  std::array<double, 4> mine{}, all{};
+  for (std::size_t p = 0; p < out.size(); ++p) {
+    for (int d = 0; d < 3; ++d) {
+      out[p][d] /= weight[p][d];
+      mine[d] += pts[p].volume * (raw[p][d] - out[p][d]);
+    }
+    mine[3] += pts[p].volume;
+  }
+  MPI_Allreduce(mine.data(), all.data(), 4, MPI_DOUBLE, MPI_SUM, dec.comm());
+  for (auto& f : out)
+    for (int d = 0; d < 3; ++d)
+      f[d] += all[d] / all[3];
+  return out;
+}
+
+IbStepResult CoupledWall::step(double dt) {
+  const IbStepResult r = ib_.step(dt);
+  const double rho = ns_.properties().density;
+  const auto& pts = ib_.points();
+  const auto f = felt_forces();
+  std::vector<std::array<double, 3>> on_wall(pts.size());
+  for (std::size_t p = 0; p < pts.size(); ++p)
+    for (int d = 0; d < 3; ++d)
+      on_wall[p][d] = -rho * pts[p].volume * f[p][d];
+  participant_.send_forces(on_wall, ib_.total_force());
+  return r;
+}
+
+long CoupledWall::points() const {
+  long mine = static_cast<long>(ib_.points().size()), all = 0;
+  MPI_Allreduce(&mine, &all, 1, MPI_LONG, MPI_SUM, ns_.decomposition().comm());
+  return all;
+}
+
+std::array<double, 3> CoupledWall::force_on_wall() const {
+  const auto t = ib_.total_force();
+  return {-t[0], -t[1], -t[2]};
+}
+
+double CoupledWall::max_slip() {
+  ns_.apply_boundaries();
+  const auto& pts = ib_.points();
+  std::vector<std::array<double, 3>> u(pts.size());
+  ib_.transfer().interpolate(ns_.state().u, pts, u);
+  double m = 0;
+  for (std::size_t p = 0; p < pts.size(); ++p)
+    for (int d = 0; d < 3; ++d)
+      m = std::max(m, std::abs(u[p][d] - ib_.velocities()[p][d]));
+  double all = 0;
+  MPI_Allreduce(&m, &all, 1, MPI_DOUBLE, MPI_MAX, ns_.decomposition().comm());
+  return all;
+}
+
+}  // namespace urosim::fluid

@@ -1,0 +1,109 @@
+#include "solid/coupled_march.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/error.hpp"
+
+namespace urosim::solid {
+
+std::vector<double> point_positions(const geometry::IbPointSet& points,
+                                    const std::vector<int>& lumen_nodes,
+                                    const std::vector<double>& x) {
+  const long n = points.size();
+  std::vector<double> out(3 * static_cast<std::size_t>(n), 0.0);
+  for (long p = 0; p < n; ++p)
+    for (int i = 0; i < 4; ++i) {
+      const double w = points.weight[4 * p + i];
+      if (w == 0) continue;
+      const auto node = static_cast<std::size_t>(lumen_nodes[points.node[4 * p + i]]);
+      for (int d = 0; d < 3; ++d)
+        out[3 * p + d] += w * x[3 * node + d];
+    }
+  return out;
+}
+
+namespace {
+
+double relative(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+  double off = 0, scale = 0;
+  for (int d = 0; d < 3; ++d) {
+    off = std::max(off, std::abs(a[d] - b[d]));
+    scale = std::max({scale, std::abs(a[d]), std::abs(b[d])});
+  }
+  return scale > 0 ? off / scale : 0.0;
+}
+
+}  // namespace
+
+CoupledMarchFigures march_coupled(SolidSolver& solver, FluidLoad& load,
+                                  const geometry::IbPointSet& points,
+                                  const std::vector<int>& lumen_nodes,
+                                  coupler::SolidParticipant& participant,
+                                  const coupler::CouplingClock& clock, double end_time, double ramp,
+                                  const std::function<void(const SolidSolver&)>& record) {
+  CoupledMarchFigures fig;
+  const long windows = std::lround(end_time / clock.fluid_dt());
+  const long n = clock.substeps();
+  const double dt = clock.fluid_dt(), ds = 1.0 / static_cast<double>(n);
+  std::vector<double> impulse;
+  for (long w = participant.window(); w < windows; w = participant.window()) {
+    load.set_window(clock.window_start(w), dt);
+    const SolidState saved = solver.state();
+    bool done = false;
+    while (!done) {
+      // The kicks' impulse over the window against the stated history's over the same
+      // fractions, [-1/2N, 1 - 1/2N]: exact for the linear histories the schemes state.
+      std::array<double, 3> kicks{}, stated{};
+      for (long k = 0; k < n; ++k) {
+        const double t = clock.time(w * n + k);
+        const double factor = ramp > 0 ? std::min(1.0, (t + clock.solid_dt()) / ramp) : 1.0;
+        solver.step(factor);
+        fig.substep_mismatch =
+            std::max(fig.substep_mismatch, relative(load.node_total(), load.point_total()));
+        const double s = static_cast<double>(k) * ds;
+        participant.history().impulse(s - 0.5 * ds, s + 0.5 * ds, dt, impulse);
+        for (std::size_t i = 0; i < impulse.size(); ++i)
+          stated[i % 3] += factor * impulse[i];
+        for (int d = 0; d < 3; ++d)
+          kicks[d] += load.node_total()[d] * clock.solid_dt();
+      }
+      fig.impulse_mismatch = std::max(fig.impulse_mismatch, relative(kicks, stated));
+      done = participant.advance(point_positions(points, lumen_nodes, solver.state().x));
+      if (!done) solver.restore(saved);
+    }
+    fig.substeps += n;
+    record(solver);
+  }
+  participant.finalize();
+  return fig;
+}
+
+void report_coupling(const coupler::CouplingOptions& options, const coupler::CouplingClock& clock,
+                     const coupler::WindowStats& stats, const CoupledMarchFigures& figures,
+                     Summary& summary) {
+  const bool implicit = options.scheme == coupler::Scheme::kImplicit;
+  summary.set("coupling", "scheme", std::string(implicit ? "implicit" : "explicit"));
+  summary.set("coupling", "substeps", clock.substeps());
+  summary.set("coupling", "substeps_auto", !options.substeps.has_value());
+  summary.set("coupling", "solid_dt", clock.solid_dt());
+  summary.set("coupling", "fluid_dt", clock.fluid_dt());
+  summary.set("coupling", "windows", stats.windows);
+  summary.set("coupling", "fluid_steps", stats.iterations);
+  summary.set("coupling", "solid_substeps", figures.substeps);
+  if (implicit) {
+    summary.set("coupling", "iterations_mean",
+                stats.windows > 0 ? static_cast<double>(stats.iterations) / stats.windows : 0.0);
+    summary.set("coupling", "iterations_max", static_cast<long>(stats.max_iterations));
+    summary.set("coupling", "windows_at_iteration_cap", stats.capped);
+    summary.set("coupling", "residual_max", stats.max_residual);
+    summary.set("coupling", "tolerance", options.tolerance);
+  } else {
+    summary.set("coupling", "extrapolation", static_cast<long>(options.extrapolation));
+  }
+  summary.set("conservation", "substep_force_mismatch", figures.substep_mismatch);
+  summary.set("conservation", "window_impulse_mismatch", figures.impulse_mismatch);
+  summary.set("conservation", "spread_force_mismatch", stats.spread_mismatch);
+}
+
+}  // namespace urosim::solid

@@ -1,0 +1,46 @@
+#pragma once
+/// The solid's side of the coupled run (issue 6; ARCHITECTURE.md, protocol 2): window by window,
+/// N substeps under the fluid's force as the scheme states it, then the lumen's IB points at
+/// t_n+1 to the coupler; under the implicit scheme the window runs again from its saved state
+/// (SolidState is the whole state, substeps included) until the coupler accepts it. Conservation
+/// is checked as it goes: at each substep the lumen nodes carry the points' total force, and
+/// over each window the kicks deliver the stated history's impulse.
+#include <functional>
+#include <vector>
+
+#include "common/geometry/ib_points.hpp"
+#include "common/summary.hpp"
+#include "coupler/solid_participant.hpp"
+#include "solid/effects/fluid_load.hpp"
+#include "solid/solid_solver.hpp"
+
+namespace urosim::solid {
+
+/// The IB points' positions (3 per point, cm) for nodal positions `x` (3 per mesh node): each
+/// point's weights over its lumen-grid nodes, `lumen_nodes` mapping those to mesh nodes.
+std::vector<double> point_positions(const geometry::IbPointSet& points,
+                                    const std::vector<int>& lumen_nodes,
+                                    const std::vector<double>& x);
+
+struct CoupledMarchFigures {
+  double substep_mismatch = 0;  ///< max |node total - point total| / |point total|, substeps
+  double impulse_mismatch = 0;  ///< max |kicks' impulse - history's| / |history's|, windows
+  long substeps = 0;            ///< solid steps taken in accepted windows (repeats not counted)
+};
+
+/// Marches `solver` (whose effects hold `load`) to `end_time` in the clock's windows; `record`
+/// after each accepted window. `ramp` (s, 0: none) scales every load as in a dynamic run.
+CoupledMarchFigures march_coupled(SolidSolver& solver, FluidLoad& load,
+                                  const geometry::IbPointSet& points,
+                                  const std::vector<int>& lumen_nodes,
+                                  coupler::SolidParticipant& participant,
+                                  const coupler::CouplingClock& clock, double end_time, double ramp,
+                                  const std::function<void(const SolidSolver&)>& record);
+
+/// The coupling's figures for summary.yaml: `coupling` (scheme, substeps, windows, iterations)
+/// and `conservation`.
+void report_coupling(const coupler::CouplingOptions& options, const coupler::CouplingClock& clock,
+                     const coupler::WindowStats& stats, const CoupledMarchFigures& figures,
+                     Summary& summary);
+
+}  // namespace urosim::solid
