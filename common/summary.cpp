@@ -248,8 +248,13 @@ void merge_summaries(const std::filesystem::path& a, const std::filesystem::path
 
   YAML::Node merged;
   // The fixed head first, in the order every summary has it.
-  merged["scene"] = da["scene"] ? da["scene"] : db["scene"];
-  if (!merged["scene"]) merged["scene"] = YAML::Node(YAML::NodeType::Null);
+  // A side that died left no scene name: the other's, or null when neither wrote one.
+  if (da["scene"])
+    merged["scene"] = da["scene"];
+  else if (db["scene"])
+    merged["scene"] = db["scene"];
+  else
+    merged["scene"] = YAML::Node(YAML::NodeType::Null);
   std::vector<std::string> errors;
   for (const auto& d : {da, db})
     if (is_failed(d) && d["error"] && d["error"].IsScalar()) errors.push_back(d["error"].Scalar());
@@ -280,7 +285,7 @@ void merge_summaries(const std::filesystem::path& a, const std::filesystem::path
   // (merge_into's argument) would not share it.
   YAML::Node rest(YAML::NodeType::Map);
   for (const auto& d : {da, db}) {
-    YAML::Node body;
+    YAML::Node body(YAML::NodeType::Map);
     for (const auto& kv : d) {
       const std::string key = kv.first.Scalar();
       if (key != "scene" && key != "status" && key != "error" && key != "wall_seconds")

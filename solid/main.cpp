@@ -267,12 +267,20 @@ int run(const Args& args, Summary& summary, fs::path& out, const coupler::Partne
                          " of the external force); raise solid.solve.max_steps"));
   } else if (partner) {
     Progress progress(setup.end_time, "t");
-    const CoupledMarchFigures figures =
-        march_coupled(solver, *fluid_load, points, lumen_nodes, *participant, *clock,
-                      setup.end_time, setup.relaxation.ramp, [&](const SolidSolver& s) {
-                        record(s);
-                        progress.update(s.state().time, s.state().step);
-                      });
+    CoupledMarchFigures figures;
+    try {
+      figures = march_coupled(solver, *fluid_load, points, lumen_nodes, *participant, *clock,
+                              setup.end_time, setup.relaxation.ramp, [&](const SolidSolver& s) {
+                                record(s);
+                                progress.update(s.state().time, s.state().step);
+                              });
+    } catch (const RunError& e) {
+      // The explicit scheme's known failure: a wall the fluid's added mass outweighs.
+      if (coupling->scheme != coupler::Scheme::kExplicit) throw;
+      throw RunError(cat(e.what(), "; under coupling.scheme: explicit this is the added-mass ",
+                         "instability (the fluid the wall moves outweighs it): use ",
+                         "coupling.scheme: implicit"));
+    }
     progress.finish(solver.state().time, solver.state().step);
     summary.set("solve", "mode", std::string("dynamic"));
     report_coupling(*coupling, *clock, participant->stats(), figures, summary);

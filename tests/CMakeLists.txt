@@ -51,3 +51,9 @@ add_test(NAME coupler_mpmd
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/coupler_mpmd/check_mpmd.sh ${MPIEXEC_EXECUTABLE}
                  $<TARGET_FILE:coupler_partner_probe> $<TARGET_FILE:coupler_router_probe>)
 set_tests_properties(coupler_mpmd PROPERTIES LABELS unit TIMEOUT 300 PROCESSORS 2)
+# The coupled run itself (issue 6, tests 2, 3, 4 and 6): run's launch lines, conservation,
+# repeatability, the light wall under both schemes, SIGKILL of either side.
+add_test(NAME coupled_mpmd
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/coupled/check_coupled.sh ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR} ${MPIEXEC_EXECUTABLE})
+set_tests_properties(coupled_mpmd PROPERTIES LABELS integration TIMEOUT 600 PROCESSORS 2)

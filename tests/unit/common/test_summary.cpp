@@ -101,6 +101,17 @@ TEST_F(SummaryTest, FailedCarriesOneLineErrorAndCanBeReset) {
   EXPECT_TRUE(s.yaml()["error"].IsNull());
 }
 
+TEST_F(SummaryTest, MergeWhenBothSidesDiedSaysSoWithoutAScene) {
+  // A coupled job killed before either side wrote its summary: run merges nothing into a
+  // failed summary that names both missing files.
+  merge_summaries(dir_ / "summary.fluid.yaml", dir_ / "summary.solid.yaml", dir_ / "summary.yaml");
+  const YAML::Node y = YAML::LoadFile((dir_ / "summary.yaml").string());
+  EXPECT_TRUE(y["scene"].IsNull());
+  EXPECT_EQ(y["status"].as<std::string>(), "failed");
+  EXPECT_NE(y["error"].as<std::string>().find("no summary.fluid.yaml"), std::string::npos);
+  EXPECT_NE(y["error"].as<std::string>().find("no summary.solid.yaml"), std::string::npos);
+}
+
 TEST_F(SummaryTest, MergeOfTwoSidesIsFailedIfOneFailed) {
   Summary fluid("healthy_ureter");
   fluid.set_wall_seconds(10.5);

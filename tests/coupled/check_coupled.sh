@@ -1,0 +1,96 @@
+#!/usr/bin/env bash
+# The coupled run over MPMD (issue 6), on the small tube (tests/coupled/small_tube.yaml):
+#  - run's launch line (mpirun MPMD, srun --multi-prog) from the scene and --np-fluid;
+#  - an implicit run: status ok, conservation every substep and window below 1e-10 (test 2),
+#    6 substeps a window give 6 solid steps each (test 3), the same inputs again give
+#    bit-identical series on both sides (test 4);
+#  - a wall a tenth of the fluid's density: the explicit scheme's failure is reported as such,
+#    the implicit scheme runs (test 4);
+#  - SIGKILL of either side: the other exits non-zero within 10 s naming its partner (test 6),
+#    and run's summary says failed.
+# Usage: check_coupled.sh ROOT BUILD MPIEXEC
+set -u
+root=$1 build=$2 mpiexec=$3
+scene=$root/tests/coupled/small_tube.yaml
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+export UROSIM_BUILD_DIR=$build
+py=/usr/bin/python3
+fails=0
+fail() { echo "FAIL $1"; fails=$((fails + 1)); }
+ok() { echo "ok   $1"; }
+value() {  # value SUMMARY KEY.PATH
+  "$py" -c 'import sys, yaml
+d = yaml.safe_load(open(sys.argv[1]))
+for k in sys.argv[2].split("."): d = d[k]
+print(d)' "$1" "$2"
+}
+
+# 1. The launch lines.
+line=$("$root/run" "$scene" --dry-run --np-fluid 2)
+if [[ $line == *"-np 2 $build/fluid/fluid $scene : -np 1 $build/solid/solid $scene"* ]]; then
+  ok "mpirun MPMD line"; else fail "mpirun MPMD line: $line"; fi
+line=$("$root/run" "$scene" --dry-run --launcher srun --np-fluid 3)
+if [[ $line == *"srun -n 4 --multi-prog"* && $line == *"0-2 $build/fluid/fluid $scene"* &&
+      $line == *"3 $build/solid/solid $scene"* ]]; then
+  ok "srun multi-prog line"; else fail "srun multi-prog line: $line"; fi
+
+# 2. Implicit, twice: ok, conservative, bit for bit.
+for run in a b; do
+  timeout 300 "$root/run" "$scene" --out "$work/$run" --set coupling.substeps=6 \
+    >"$work/$run.log" 2>&1 || { fail "implicit run $run: exit $?"; tail -5 "$work/$run.log"; }
+done
+s=$work/a/summary.yaml
+if [[ -f $s && $(value "$s" status) == ok ]]; then ok "implicit run: status ok"; else
+  fail "implicit run: no ok summary"; fi
+for key in substep_force_mismatch window_impulse_mismatch spread_force_mismatch; do
+  v=$(value "$s" conservation.$key 2>/dev/null || echo missing)
+  if "$py" -c "import sys; sys.exit(0 if float('$v') < 1e-10 else 1)" 2>/dev/null; then
+    ok "conservation $key = $v (< 1e-10)"; else fail "conservation $key = $v"; fi
+done
+w=$(value "$s" coupling.windows) n=$(value "$s" coupling.solid_substeps) st=$(value "$s" steps.solid)
+if [[ $w == 5 && $n == 30 && $st == 30 ]]; then ok "6 substeps x 5 windows = 30 solid steps";
+else fail "substeps: windows $w, substeps $n, solid steps $st"; fi
+if cmp -s "$work/a/series.csv" "$work/b/series.csv" &&
+   cmp -s "$work/a/solid_series.csv" "$work/b/solid_series.csv"; then
+  ok "repeated run bit-identical (fluid and solid series)"; else fail "repeated run differs"; fi
+
+# 3. A light wall: explicit fails and says why; implicit runs.
+light=(--set solid.material.density=0.1g/cm3 --set time.end=2ms)
+timeout 300 "$root/run" "$scene" --out "$work/light_explicit" "${light[@]}" \
+  --set "coupling={scheme: explicit, substeps: auto}" >"$work/le.log" 2>&1
+rc=$?
+if [[ $rc -ne 0 && $rc -ne 124 ]] && grep -q "added-mass instability" "$work/le.log" &&
+   [[ $(value "$work/light_explicit/summary.yaml" status) == failed ]]; then
+  ok "light wall, explicit: fails (exit $rc), reported as the added-mass instability"
+else fail "light wall, explicit: exit $rc"; tail -5 "$work/le.log"; fi
+timeout 300 "$root/run" "$scene" --out "$work/light_implicit" --set solid.material.density=0.1g/cm3 \
+  >"$work/li.log" 2>&1 && [[ $(value "$work/light_implicit/summary.yaml" status) == ok ]] &&
+  ok "light wall, implicit: runs" || { fail "light wall, implicit"; tail -5 "$work/li.log"; }
+
+# 4. SIGKILL either side.
+for victim in solid fluid; do
+  other=fluid; [[ $victim == fluid ]] && other=solid
+  out=$work/kill_$victim
+  "$root/run" "$scene" --out "$out" --set time.end=1s >"$out.log" 2>&1 &
+  job=$!
+  for _ in $(seq 100); do [[ -f $out/series.csv && -f $out/solid_series.csv ]] && break; sleep 0.2; done
+  sleep 1
+  pid=$(pgrep -f "^$build/$victim/$victim $scene" | head -1)
+  if [[ -z $pid ]]; then fail "kill $victim: no process"; kill "$job" 2>/dev/null; continue; fi
+  t0=$(date +%s.%N)
+  kill -9 "$pid"
+  for _ in $(seq 150); do kill -0 "$job" 2>/dev/null || break; sleep 0.1; done
+  if kill -0 "$job" 2>/dev/null; then
+    fail "kill $victim: the $other still runs after 15 s"; pkill -9 -f "$scene" ; wait "$job"
+    continue
+  fi
+  wait "$job"; rc=$?
+  took=$("$py" -c "import time; print('%.1f' % (time.time() - $t0))")
+  if [[ $rc -ne 0 ]] && grep -q "$other: error: stopped by the launcher: the partner program, the $victim" "$out.log" &&
+     "$py" -c "import sys; sys.exit(0 if $took <= 10 else 1)" &&
+     [[ $(value "$out/summary.yaml" status) == failed ]]; then
+    ok "kill -9 $victim: the $other exits $rc after $took s naming it; summary failed"
+  else fail "kill -9 $victim: exit $rc after $took s"; tail -5 "$out.log"; fi
+done
+[[ $fails -eq 0 ]] && echo "all passed" || { echo "$fails failed"; exit 1; }
