@@ -21,7 +21,7 @@ CouplingOptions read_coupling(const Node& root) {
                  " only");
   };
   only("extrapolation", Scheme::kExplicit, "explicit");
-  for (const char* key : {"tolerance", "max_iterations", "relaxation"})
+  for (const char* key : {"tolerance", "max_iterations", "relaxation", "acceleration", "reuse"})
     only(key, Scheme::kImplicit, "implicit");
   if (o.scheme == Scheme::kExplicit) {
     o.extrapolation = static_cast<int>(c->integer("extrapolation", 0));
@@ -31,6 +31,14 @@ CouplingOptions read_coupling(const Node& root) {
     o.tolerance = c->quantity("tolerance", Dim::none, o.tolerance);
     o.max_iterations = c->integer("max_iterations", o.max_iterations);
     o.relaxation = c->quantity("relaxation", Dim::none, o.relaxation);
+    o.acceleration = c->choice("acceleration", {"iqn_ils", "aitken"}, "iqn_ils") == "aitken"
+                         ? Acceleration::kAitken
+                         : Acceleration::kQuasiNewton;
+    UROSIM_CHECK(!c->has("reuse") || o.acceleration == Acceleration::kQuasiNewton,
+                 c->path_of("reuse"), ": applies to acceleration iqn_ils only");
+    o.reuse = static_cast<int>(c->integer("reuse", o.reuse));
+    UROSIM_CHECK(o.reuse >= 0 && o.reuse <= 100, c->path_of("reuse"), ": ", o.reuse,
+                 "; accepted: 0..100 past windows");
     UROSIM_CHECK(o.tolerance > 0, c->path_of("tolerance"), ": ", o.tolerance, "; must be > 0");
     UROSIM_CHECK(o.max_iterations >= 1, c->path_of("max_iterations"), ": ", o.max_iterations,
                  "; must be >= 1");

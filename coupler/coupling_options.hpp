@@ -8,6 +8,9 @@
 namespace urosim::coupler {
 
 enum class Scheme { kExplicit, kImplicit };
+/// The implicit window's fixed-point acceleration: Aitken's one dynamic factor, or interface
+/// quasi-Newton (IQN-ILS) with columns reused from past windows.
+enum class Acceleration { kAitken, kQuasiNewton };
 
 struct CouplingOptions {
   Scheme scheme = Scheme::kImplicit;
@@ -17,7 +20,9 @@ struct CouplingOptions {
   /// of a fluid cell): the fluid's own solves leave about 1e-3 (the coupled tube, README)
   double tolerance = 1e-3;
   long max_iterations = 50;  ///< implicit: iterations a window
-  double relaxation = 0.5;   ///< implicit: Aitken's first factor each window
+  double relaxation = 0.5;   ///< implicit: the factor of a step with no model (a window's first)
+  Acceleration acceleration = Acceleration::kQuasiNewton;  ///< implicit
+  int reuse = 0;  ///< implicit, iqn_ils: past windows whose columns stay in the model
 };
 
 /// Reads `coupling` from the scene root (absent: the defaults).

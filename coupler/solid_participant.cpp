@@ -31,8 +31,11 @@ SolidParticipant::SolidParticipant(const Partner& partner, const CouplingOptions
       options_(options),
       clock_(clock),
       router_(partner),
-      history_(options.scheme == Scheme::kExplicit ? options.extrapolation : 0),
-      aitken_(options.relaxation) {
+      history_(options.scheme == Scheme::kExplicit ? options.extrapolation : 0) {
+  if (options.acceleration == Acceleration::kAitken)
+    aitken_.emplace(options.relaxation);
+  else
+    quasi_newton_.emplace(options.relaxation, options.reuse);
   int ranks = 1;
   MPI_Comm_size(partner.local(), &ranks);
   // Aitken's factor is a dot product over every point: one rank holds them all.
@@ -72,7 +75,9 @@ void SolidParticipant::send(WindowAction action, const std::vector<double>& x) {
     for (int d = 0; d < 3; ++d) {
       q.x[d] = x[3 * p + d];
       q.v[d] = (x[3 * p + d] - x_start_[3 * p + d]) / dt;
-      q.f[d] = f_end_[3 * p + d];  // the fluid's latest: the forcing loop's start
+      // Every iteration of a window starts the fluid's forcing from F_n, so what comes back
+      // depends on X~ alone, not on the iterations before it.
+      q.f[d] = f_start_[3 * p + d];
     }
   }
   router_.send_points(*ownership_, points);
@@ -105,12 +110,14 @@ bool SolidParticipant::advance(const std::vector<double>& x_end) {
   UROSIM_CHECK(x_end.size() == x_start_.size(), "coupler: ", x_end.size(), " coordinates for ",
                x_start_.size());
   const auto finish_window = [&] {
+    f_start_ = f_end_;
     history_.begin_window(f_end_);  // F_n+1 starts the next window
     x_start_ = x_end;
     ++stats_.windows;
     stats_.max_iterations = std::max(stats_.max_iterations, iteration_);
     iteration_ = 0;
-    aitken_.begin_window();
+    if (aitken_) aitken_->begin_window();
+    if (quasi_newton_) quasi_newton_->begin_window();
     return true;
   };
   if (options_.scheme == Scheme::kExplicit) {
@@ -138,7 +145,10 @@ bool SolidParticipant::advance(const std::vector<double>& x_end) {
       // The fluid's last step (for X~) stands: the next message says so.
       return finish_window();
     }
-    aitken_.relax(x_estimate_, x_end);
+    if (aitken_)
+      aitken_->relax(x_estimate_, x_end);
+    else
+      quasi_newton_->relax(x_estimate_, x_end);
     send(WindowAction::kRepeat, x_estimate_);
   } else {
     x_estimate_ = x_end;  // the first estimate: the solid under the held force

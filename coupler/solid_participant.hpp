@@ -5,8 +5,8 @@
 /// - explicit: they go to the fluid with the velocity (X_n+1 - X_n) / dt (the window's mean,
 ///   which moves the fluid's wall by exactly the solid's displacement), the fluid's force at
 ///   t_n+1 comes back and loads the next window, held or extrapolated;
-/// - implicit: the solid's positions G(X~) for the fluid's last estimate X~ are relaxed by
-///   Aitken into the next estimate, until |G(X~) - X~| falls below the tolerance times the
+/// - implicit: the solid's positions G(X~) for the fluid's last estimate X~ are relaxed (IQN-ILS
+///   or Aitken) into the next estimate, until |G(X~) - X~| falls below the tolerance times the
 ///   window's largest displacement from the start (or a cap); until then advance() returns
 ///   false and the solid restores its state at t_n and runs the window again under the force
 ///   interpolated between F_n and the fluid's latest.
@@ -18,6 +18,7 @@
 #include "coupler/coupling_options.hpp"
 #include "coupler/force_history.hpp"
 #include "coupler/point_router.hpp"
+#include "coupler/quasi_newton.hpp"
 #include "coupler/window_action.hpp"
 
 namespace urosim::coupler {
@@ -66,7 +67,8 @@ class SolidParticipant {
   std::optional<Ownership> ownership_;  // from initialize()
   PointRouter router_;
   ForceHistory history_;
-  AitkenRelaxation aitken_;
+  std::optional<AitkenRelaxation> aitken_;  // the scene's acceleration, one of the two
+  std::optional<QuasiNewton> quasi_newton_;
   std::vector<long> ids_;
   std::vector<double> areas_;
   std::vector<double> x_ref_, x_start_, x_estimate_;  // t_0, t_n, the fluid's current X~

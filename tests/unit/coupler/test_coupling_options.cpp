@@ -37,6 +37,19 @@ TEST(CouplingOptions, DefaultsAndEachSchemesKeys) {
   EXPECT_EQ(i.tolerance, 1e-8);
   EXPECT_EQ(i.max_iterations, 20);
   EXPECT_EQ(i.relaxation, 0.3);
+  EXPECT_EQ(i.acceleration, Acceleration::kQuasiNewton);
+  EXPECT_EQ(i.reuse, 0);
+  EXPECT_EQ(read("coupling: {acceleration: aitken}").acceleration, Acceleration::kAitken);
+  EXPECT_EQ(read("coupling: {acceleration: iqn_ils, reuse: 4}").reuse, 4);
+}
+
+TEST(CouplingOptions, AccelerationKeysAreNamedWhenWrong) {
+  EXPECT_NE(error_of("coupling: {acceleration: newton}").find("coupling.acceleration"),
+            std::string::npos);
+  EXPECT_EQ(error_of("coupling: {acceleration: aitken, reuse: 2}"),
+            "coupling.reuse: applies to acceleration iqn_ils only");
+  EXPECT_EQ(error_of("coupling: {scheme: explicit, reuse: 2}"),
+            "coupling.reuse: applies to scheme implicit only");
 }
 
 TEST(CouplingOptions, BadKeysAreNamedWithWhatIsAccepted) {
