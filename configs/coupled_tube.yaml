@@ -1,14 +1,16 @@
-# The coupled elastic tube (issue 6, test 1): still fluid inside and around a short tube of the
-# linear ureter wall (E = 5 kPa, nu 0.35), clamped at both ends; the lumen's openings on both end
-# faces are raised to 10 Ba above the ambient 0 on the rest of those faces, so the wall dilates
-# and fluid enters through the openings until the wall holds the difference. The lumen radius is
-# 10 fluid cells. The fluid is viscous (10 P) so the filling is slow against the wall's own
-# ringing; the solid is the fluid's density.
+# The coupled elastic tube (issue 6, test 1; tests/coupled/check_elastic_tube.py): still fluid in
+# and around a short tube of the linear ureter wall (E = 5 kPa, nu 0.35), clamped at both ends.
+# At t = 0 the lumen's openings on both end faces are raised 10 Ba above the ambient 0 (the rest
+# of those faces, and the side faces, so the fluid outside escapes freely), the wall dilates and
+# urine enters through the openings until the wall holds the difference, as the solid alone does
+# under 10 Ba on its lumen (tests/coupled/tube_solid_alone.yaml). The lumen radius is 10 fluid
+# cells. Syrup-viscous (10 P), so the filling (R_hyd C, about 0.1 s) is slow against the wall's
+# own ringing (about 2 ms); the wall has the fluid's density, so the coupling is implicit.
 scene: coupled_tube
-time: {end: 10 ms, fluid_dt: 0.1 ms, solid_dt: auto}
+time: {end: 80 ms, fluid_dt: 0.5 ms, solid_dt: auto}
 output: {dir: out/coupled_tube, series_every: 0.5 ms}
 fluid:
-  ranks: 1
+  ranks: 2
   density: 1 g/cm3
   viscosity: 10 P
   viscous: crank_nicolson
@@ -16,9 +18,12 @@ fluid:
   boundaries:
     z_lo: [{region: {disc: {centre: [0, 0, 0], radius: 0.1 cm}}, pressure: 10 Ba}, {pressure: 0 Ba}]
     z_hi: [{region: {disc: {centre: [0, 0, 0.4 cm], radius: 0.1 cm}}, pressure: 10 Ba}, {pressure: 0 Ba}]
-    others: no_slip
-  pressure_solver: {method: pfmg_pcg, tolerance: 1e-8}
+    others: {pressure: 0 Ba}
+  pressure_solver: {method: pfmg_pcg, tolerance: 1e-10}
   immersed_boundary: {kernel: peskin_4, tolerance: 1e-5, max_iterations: 100}
+  flow_rates:
+    - {name: opening_lo, normal: z, at: 0, within: {centre: [0, 0, 0], radius: 0.1 cm}}
+    - {name: opening_hi, normal: z, at: 0.4 cm, within: {centre: [0, 0, 0.4 cm], radius: 0.1 cm}}
 solid:
   threads: 1
   mesh: {generate: tube, inner_radius: 0.1 cm, outer_radius: 0.15 cm, length: 0.4 cm,

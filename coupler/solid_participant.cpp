@@ -55,26 +55,27 @@ void SolidParticipant::initialize(std::vector<long> ids, std::vector<double> are
   UROSIM_CHECK(ownership_, "coupler: initialize() before connect()");
   ids_ = std::move(ids);
   areas_ = std::move(areas);
-  x_ref_ = x_start_ = x;
+  x_ref_ = x;
   f_start_.assign(x.size(), 0.0);
   f_end_ = f_start_;
   history_.begin_window(f_start_);
 }
 
-void SolidParticipant::send(WindowAction action, const std::vector<double>& x) {
+void SolidParticipant::send(WindowAction action, const std::vector<double>& y) {
   int word = static_cast<int>(action);
   MPI_Bcast(&word, 1, MPI_INT, leader_root(partner_.local()), partner_.inter());
   if (action == WindowAction::kFinish) return;
   ++stats_.iterations;
   const double dt = clock_.fluid_dt();
+  const std::size_t n = 3 * ids_.size();
   std::vector<RoutedPoint> points(ids_.size());
   for (std::size_t p = 0; p < points.size(); ++p) {
     RoutedPoint& q = points[p];
     q.id = ids_[p];
     q.area = areas_[p];
     for (int d = 0; d < 3; ++d) {
-      q.x[d] = x[3 * p + d];
-      q.v[d] = (x[3 * p + d] - x_start_[3 * p + d]) / dt;
+      q.x[d] = y[3 * p + d];
+      q.v[d] = y[n + 3 * p + d] / dt;
       // Every iteration of a window starts the fluid's forcing from F_n, so what comes back
       // depends on X~ alone, not on the iterations before it.
       q.f[d] = f_start_[3 * p + d];
@@ -106,13 +107,20 @@ void SolidParticipant::receive() {
   if (scale > 0) stats_.spread_mismatch = std::max(stats_.spread_mismatch, off / scale);
 }
 
-bool SolidParticipant::advance(const std::vector<double>& x_end) {
-  UROSIM_CHECK(x_end.size() == x_start_.size(), "coupler: ", x_end.size(), " coordinates for ",
-               x_start_.size());
+bool SolidParticipant::advance(const std::vector<double>& x_end, const std::vector<double>& v_end) {
+  const std::size_t n = x_ref_.size();
+  UROSIM_CHECK(x_end.size() == n && v_end.size() == n, "coupler: ", x_end.size(),
+               " coordinates and ", v_end.size(), " velocities for ", n);
+  // The interface state the fluid gets: X and V dt (a length too, so that one least squares
+  // or one Aitken factor weighs both alike).
+  std::vector<double> y(2 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    y[i] = x_end[i];
+    y[n + i] = v_end[i] * clock_.fluid_dt();
+  }
   const auto finish_window = [&] {
     f_start_ = f_end_;
     history_.begin_window(f_end_);  // F_n+1 starts the next window
-    x_start_ = x_end;
     ++stats_.windows;
     stats_.max_iterations = std::max(stats_.max_iterations, iteration_);
     iteration_ = 0;
@@ -121,18 +129,19 @@ bool SolidParticipant::advance(const std::vector<double>& x_end) {
     return true;
   };
   if (options_.scheme == Scheme::kExplicit) {
-    send(WindowAction::kStep, x_end);
+    send(WindowAction::kStep, y);
     receive();
     iteration_ = 1;
     return finish_window();
   }
   if (iteration_ > 0) {
-    // The solid's answer to the fluid's force for X~: how far the estimate still is from it,
-    // over the largest displacement from the start (a wall at rest: a thousandth of a cell).
+    // The solid's answer to the fluid's force for X~: how far the estimate's positions still
+    // are from it, over the largest displacement from the start (a wall at rest: a thousandth
+    // of a cell).
     double r = 0, moved = 0;
-    for (std::size_t i = 0; i < x_end.size(); ++i) {
-      r = std::max(r, std::abs(x_end[i] - x_estimate_[i]));
-      moved = std::max(moved, std::abs(x_end[i] - x_ref_[i]));
+    for (std::size_t i = 0; i < n; ++i) {
+      r = std::max(r, std::abs(y[i] - estimate_[i]));
+      moved = std::max(moved, std::abs(y[i] - x_ref_[i]));
     }
     const auto& h = ownership_->spacing();
     const double floor = kAtRestFloor * std::min({h[0], h[1], h[2]});
@@ -146,13 +155,13 @@ bool SolidParticipant::advance(const std::vector<double>& x_end) {
       return finish_window();
     }
     if (aitken_)
-      aitken_->relax(x_estimate_, x_end);
+      aitken_->relax(estimate_, y);
     else
-      quasi_newton_->relax(x_estimate_, x_end);
-    send(WindowAction::kRepeat, x_estimate_);
+      quasi_newton_->relax(estimate_, y);
+    send(WindowAction::kRepeat, estimate_);
   } else {
-    x_estimate_ = x_end;  // the first estimate: the solid under the held force
-    send(WindowAction::kStep, x_estimate_);
+    estimate_ = y;  // the first estimate: the solid under the held force
+    send(WindowAction::kStep, estimate_);
   }
   receive();
   history_.set_estimate(f_end_);

@@ -2,14 +2,15 @@
 /// The solid's side of the coupled run (preCICE-style: initialize, advance, finalize). Per
 /// window t_n -> t_n+1 the solid takes its N substeps under history(), then advance() gives the
 /// coupler the IB points' positions at t_n+1:
-/// - explicit: they go to the fluid with the velocity (X_n+1 - X_n) / dt (the window's mean,
-///   which moves the fluid's wall by exactly the solid's displacement), the fluid's force at
+/// - explicit: they go to the fluid with their velocity then (Eq 2.50's desired velocity; the
+///   window's mean velocity instead, with the force interpolated over the window, made the
+///   added mass's two-step mode grow 3.5x a step on the coupled tube), the fluid's force at
 ///   t_n+1 comes back and loads the next window, held or extrapolated;
-/// - implicit: the solid's positions G(X~) for the fluid's last estimate X~ are relaxed (IQN-ILS
-///   or Aitken) into the next estimate, until |G(X~) - X~| falls below the tolerance times the
-///   window's largest displacement from the start (or a cap); until then advance() returns
-///   false and the solid restores its state at t_n and runs the window again under the force
-///   interpolated between F_n and the fluid's latest.
+/// - implicit: the solid's positions and velocities G(X~) for the fluid's last estimate X~ are
+///   relaxed together (IQN-ILS or Aitken) into the next estimate, until |G(X~) - X~| falls below
+///   the tolerance times the window's largest displacement from the start (or a cap); until then
+///   advance() returns false and the solid restores its state at t_n and runs the window again
+///   under the force interpolated between F_n and the fluid's latest.
 #include <optional>
 #include <vector>
 
@@ -46,10 +47,11 @@ class SolidParticipant {
   const ForceHistory& history() const { return history_; }
   /// The window under way (0 first).
   long window() const { return stats_.windows; }
-  /// After the window's substeps: the points at t_n+1 (3 per point, cm). Collective.
+  /// After the window's substeps: the points at t_n+1 and their velocities then (3 per point,
+  /// cm and cm/s; the last substep's). Collective.
   /// @return true when the window is done; false: restore the state saved at t_n and run the
   ///   window's substeps again.
-  bool advance(const std::vector<double>& x_end);
+  bool advance(const std::vector<double>& x_end, const std::vector<double>& v_end);
   /// Collective: tells the fluid the run is over (after a completed window).
   void finalize();
   /// The force at the points at the last window's end (3 per point, dyn on the wall).
@@ -58,8 +60,8 @@ class SolidParticipant {
   const Ownership& fluid_ownership() const { return *ownership_; }
 
  private:
-  void send(WindowAction action, const std::vector<double>& x);
-  void receive();  // into f_end_
+  void send(WindowAction action, const std::vector<double>& y);  // y: X, then V dt
+  void receive();                                                // into f_end_
 
   const Partner& partner_;
   CouplingOptions options_;
@@ -71,7 +73,8 @@ class SolidParticipant {
   std::optional<QuasiNewton> quasi_newton_;
   std::vector<long> ids_;
   std::vector<double> areas_;
-  std::vector<double> x_ref_, x_start_, x_estimate_;  // t_0, t_n, the fluid's current X~
+  std::vector<double> x_ref_;            // X at t_0
+  std::vector<double> estimate_;         // the fluid's current (X~, V~ dt)
   std::vector<double> f_start_, f_end_;  // the fluid's force at t_n and its latest at t_n+1
   int iteration_ = 0;                    // in this window
   WindowStats stats_;

@@ -279,6 +279,12 @@ FluidSetup read_fluid_setup(const Node& root, int ranks, const std::filesystem::
     UROSIM_CHECK(plane.at >= s.grid.lower[plane.normal] && plane.at <= s.grid.upper[plane.normal],
                  p.path_of("at"), ": ", plane.at, " cm lies outside the box (",
                  s.grid.lower[plane.normal], " to ", s.grid.upper[plane.normal], " cm)");
+    if (auto w = p.optional_child("within")) {
+      plane.centre = three(w->quantities("centre", Dim::length, 3));
+      plane.radius = w->quantity("radius", Dim::length);
+      UROSIM_CHECK(plane.radius > 0, w->path_of("radius"), ": ", plane.radius, " cm must be > 0");
+      w->done();
+    }
     s.planes.push_back(plane);
     p.done();
   }

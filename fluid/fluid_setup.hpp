@@ -3,6 +3,7 @@
 /// boundaries, the pressure solver, the time step and the outputs. Every key checked.
 #include <array>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -36,6 +37,10 @@ struct FlowPlane {
   std::string name;
   int normal = 0;
   double at = 0;
+  /// `within: {centre, radius}`: only the faces whose centres lie in that disc of the plane
+  /// (infinite radius: the whole plane).
+  std::array<double, 3> centre{};
+  double radius = std::numeric_limits<double>::infinity();
 };
 
 /// A reduced domain (thesis 4.3): the box in blocks of `size` cells, only `active` kept.

@@ -348,7 +348,7 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out,
         ns.state().time,        dt,      vmax, ke, static_cast<double>(last.iterations),
         last.relative_residual, last_div};
     for (const auto& p : s.planes)
-      row.push_back(flow_rate(ns, p.normal, p.at));
+      row.push_back(flow_rate_within(ns, p.normal, p.at, p.centre, p.radius));
     if (series) series->row(row);
     if (!s.probes.empty()) {
       std::vector<double> prow{ns.state().time};
@@ -566,7 +566,7 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out,
   summary.result("max_velocity", max_speed(ns));
   summary.result("kinetic_energy", kinetic_energy(ns));
   for (const auto& p : s.planes)
-    summary.result("flow_rate_" + p.name, flow_rate(ns, p.normal, p.at));
+    summary.result("flow_rate_" + p.name, flow_rate_within(ns, p.normal, p.at, p.centre, p.radius));
   summary.result("max_divergence_scaled", div_scaled_max);
   summary.result("final_time", ns.state().time);
   if (s.steady) summary.set("results", "steady", steady);

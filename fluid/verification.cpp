@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "common/error.hpp"
@@ -235,14 +236,23 @@ void verify(const std::string& name, const NavierStokes& ns, const FluidSetup& s
 }
 
 double flow_rate(const NavierStokes& ns, int d, double at) {
+  return flow_rate_within(ns, d, at, {}, std::numeric_limits<double>::infinity());
+}
+
+double flow_rate_within(const NavierStokes& ns, int d, double at,
+                        const std::array<double, 3>& centre, double radius) {
   const Grid& g = ns.grid();
+  const auto t = tangential(d);
   const int face = std::clamp(static_cast<int>(std::lround((at - g.lower[d]) / g.h(d))), 0,
                               g.periodic[d] ? g.cells[d] - 1 : g.cells[d]);
   const double area = g.cell_volume() / g.h(d);
   double q = 0;
   for_each_value(ns.state().u[d], [&](int i, int j, int k, double v) {
     const std::array<int, 3> idx{i, j, k};
-    if (idx[d] == face) q += v * area;
+    if (idx[d] != face) return;
+    const double a = g.centre(t[0], idx[t[0]]) - centre[t[0]];
+    const double b = g.centre(t[1], idx[t[1]]) - centre[t[1]];
+    if (!std::isfinite(radius) || a * a + b * b <= radius * radius) q += v * area;
   });
   double all = 0;
   MPI_Allreduce(&q, &all, 1, MPI_DOUBLE, MPI_SUM, ns.decomposition().comm());

@@ -30,5 +30,9 @@ void verify(const std::string& name, const NavierStokes& ns, const FluidSetup& s
 
 /// The flow rate (cm3/s) through the face plane of direction d nearest `at`. Collective.
 double flow_rate(const NavierStokes& ns, int d, double at);
+/// The same over the faces whose centres lie within `radius` of `centre` in the plane (a lumen's
+/// opening on a face: the flow into a coupled tube). Collective.
+double flow_rate_within(const NavierStokes& ns, int d, double at,
+                        const std::array<double, 3>& centre, double radius);
 
 }  // namespace urosim::fluid

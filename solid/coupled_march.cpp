@@ -69,7 +69,10 @@ CoupledMarchFigures march_coupled(SolidSolver& solver, FluidLoad& load,
           kicks[d] += load.node_total()[d] * clock.solid_dt();
       }
       fig.impulse_mismatch = std::max(fig.impulse_mismatch, relative(kicks, stated));
-      done = participant.advance(point_positions(points, lumen_nodes, solver.state().x));
+      const double t_end = clock.window_start(w + 1);
+      const double factor = ramp > 0 ? std::min(1.0, t_end / ramp) : 1.0;
+      done = participant.advance(point_positions(points, lumen_nodes, solver.state().x),
+                                 point_positions(points, lumen_nodes, solver.velocity_now(factor)));
       if (!done) solver.restore(saved);
     }
     fig.substeps += n;

@@ -16,8 +16,9 @@
 
 namespace urosim::solid {
 
-/// The IB points' positions (3 per point, cm) for nodal positions `x` (3 per mesh node): each
-/// point's weights over its lumen-grid nodes, `lumen_nodes` mapping those to mesh nodes.
+/// The IB points' positions (3 per point, cm) for nodal positions `x` (3 per mesh node), or their
+/// velocities for nodal velocities: each point's weights over its lumen-grid nodes,
+/// `lumen_nodes` mapping those to mesh nodes.
 std::vector<double> point_positions(const geometry::IbPointSet& points,
                                     const std::vector<int>& lumen_nodes,
                                     const std::vector<double>& x);

@@ -116,6 +116,24 @@ void SolidSolver::step(double load_factor) {
   ++state_.step;
 }
 
+std::vector<double> SolidSolver::velocity_now(double load_factor) {
+  const std::size_t n = f_.size();
+  ElementStats stats;
+  model_.internal_forces(state_.x, state_.v, f_int_, stats);
+  std::vector<double> f_ext(n, 0.0), v(n, 0.0);
+  for (auto* e : force_effects_)
+    e->add_forces(state_, state_.time, load_factor, f_ext);
+  for (std::size_t i = 0; i < n; ++i)
+    f_[i] = f_int_[i] + f_ext[i];
+  for (const auto* e : constraint_effects_)
+    e->constrain(f_);
+  const double c = state_.mass_damping;
+  const auto mass = model_.mass();
+  for (std::size_t i = 0; i < n; ++i)
+    if (free_[i]) v[i] = state_.v[i] + 0.5 * dt_ * (f_[i] / mass[i / 3] - c * state_.v[i]);
+  return v;
+}
+
 void SolidSolver::track_frequency(bool on) {
   track_ = on;
   f_int_prev_.clear();

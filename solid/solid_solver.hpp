@@ -29,6 +29,11 @@ class SolidSolver {
   void step(double load_factor = 1.0);
 
   const SolidState& state() const { return state_; }
+  /// The velocity at the current time t, v(t - dt/2) plus half of the next step's kick (the
+  /// forces at x(t) and the loads at t): the wall's velocity at a coupling window's end, where
+  /// the fluid's force at t_n+1 enters (without it the implicit scheme is explicit in that
+  /// force at one substep). One force evaluation; the state is unchanged.
+  std::vector<double> velocity_now(double load_factor = 1.0);
   /// Restores a saved state (a copy of state()); stepping on is bit-identical.
   void restore(const SolidState& saved) { state_ = saved; }
   void set_mass_damping(double c) { state_.mass_damping = c; }

@@ -6,6 +6,7 @@
 #    bit-identical series on both sides (test 4);
 #  - a wall a tenth of the fluid's density: the explicit scheme's failure is reported as such,
 #    the implicit scheme runs (test 4);
+#  - fluid on 1, 2 and 4 ranks, the solid on 1 and 2 threads: the same results (test 5);
 #  - SIGKILL of either side: the other exits non-zero within 10 s naming its partner (test 6),
 #    and run's summary says failed.
 # Usage: check_coupled.sh ROOT BUILD MPIEXEC
@@ -68,7 +69,43 @@ timeout 300 "$root/run" "$scene" --out "$work/light_implicit" --set solid.materi
   >"$work/li.log" 2>&1 && [[ $(value "$work/light_implicit/summary.yaml" status) == ok ]] &&
   ok "light wall, implicit: runs" || { fail "light wall, implicit"; tail -5 "$work/li.log"; }
 
-# 4. SIGKILL either side.
+# 4. Ranks (test 5): fluid 1, 2, 4 with the solid on 1 and 2 threads give the same results to
+# 1e-6 relative. The explicit scheme on a wall 20x the fluid's density (stable, and no
+# iteration count that round-off could change) with the pressure at 1e-12 and the forcing at
+# 1e-8: what remains is the solvers' tolerances. Compared: the flow's speed and energy, the
+# wall's strain, stress and energy, the force on it (its components over its largest); not the
+# residual-like figures (divergence, energy imbalance), which are round-off by design.
+tight=(--set time.end=0.3ms --set "coupling={scheme: explicit, substeps: auto}"
+       --set solid.material.density=20g/cm3 --set fluid.pressure_solver.tolerance=1e-12
+       --set fluid.immersed_boundary.tolerance=1e-8 --set fluid.immersed_boundary.max_iterations=300)
+for cfg in "1 1" "2 1" "4 1" "1 2" "4 2"; do
+  read -r nf nt <<<"$cfg"
+  timeout 300 "$root/run" "$scene" --out "$work/ranks_${nf}_$nt" --np-fluid "$nf" \
+    --set fluid.ranks="$nf" --set solid.threads="$nt" "${tight[@]}" >"$work/ranks.log" 2>&1 ||
+    { fail "ranks: fluid $nf, solid threads $nt: exit $?"; tail -3 "$work/ranks.log"; }
+done
+if out=$("$py" - "$work" <<'PYEOF'
+import sys, yaml
+work = sys.argv[1]
+keys = ['max_velocity', 'kinetic_energy', 'kinetic_energy_final', 'max_equivalent_strain',
+        'max_von_mises']
+base = yaml.safe_load(open(f'{work}/ranks_1_1/summary.yaml'))['results']
+worst = 0.0
+for cfg in ['2_1', '4_1', '1_2', '4_2']:
+    r = yaml.safe_load(open(f'{work}/ranks_{cfg}/summary.yaml'))['results']
+    for k in keys:
+        worst = max(worst, abs(r[k] - base[k]) / abs(base[k]))
+    f = [base['force_on_wall_' + c] for c in 'xyz']
+    scale = max(abs(v) for v in f)
+    for c in 'xyz':
+        worst = max(worst, abs(r['force_on_wall_' + c] - base['force_on_wall_' + c]) / scale)
+print('%.2e' % worst)
+sys.exit(0 if worst < 1e-6 else 1)
+PYEOF
+); then ok "ranks 1/2/4 x threads 1/2: largest relative difference $out (< 1e-6)"
+else fail "ranks: largest relative difference $out"; fi
+
+# 5. SIGKILL either side.
 for victim in solid fluid; do
   other=fluid; [[ $victim == fluid ]] && other=solid
   out=$work/kill_$victim
