@@ -4,6 +4,13 @@
 
 namespace urosim::coupler {
 
+void FluidParticipant::initialize(const Ownership& ownership, double wall_offset) {
+  send_ownership(partner_, ownership);
+  int rank = 0;
+  MPI_Comm_rank(partner_.local(), &rank);
+  MPI_Bcast(&wall_offset, 1, MPI_DOUBLE, rank == 0 ? MPI_ROOT : MPI_PROC_NULL, partner_.inter());
+}
+
 WindowAction FluidParticipant::receive(std::vector<RoutedPoint>& points) {
   int word = 0;
   MPI_Bcast(&word, 1, MPI_INT, 0, partner_.inter());

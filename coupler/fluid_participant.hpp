@@ -14,8 +14,10 @@ namespace urosim::coupler {
 class FluidParticipant {
  public:
   explicit FluidParticipant(const Partner& partner) : partner_(partner), router_(partner) {}
-  /// Collective: the fluid's ownership to the solid.
-  void initialize(const Ownership& ownership) { send_ownership(partner_, ownership); }
+  /// Collective: the fluid's ownership to the solid, and how far into the wall the fluid wants
+  /// its points (cm: the forcing's retraction, which puts the kernel's effective wall on the
+  /// solid's surface).
+  void initialize(const Ownership& ownership, double wall_offset);
   /// Collective: the solid's word and, unless kFinish, this rank's points (ascending by id).
   WindowAction receive(std::vector<RoutedPoint>& points);
   /// Collective: each received point's force on the wall (dyn), in receive()'s order. `spread`:

@@ -45,6 +45,7 @@ SolidParticipant::SolidParticipant(const Partner& partner, const CouplingOptions
 
 const Ownership& SolidParticipant::connect() {
   ownership_ = receive_ownership(partner_);
+  MPI_Bcast(&wall_offset_, 1, MPI_DOUBLE, 0, partner_.inter());
   return *ownership_;
 }
 

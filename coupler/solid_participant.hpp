@@ -39,8 +39,10 @@ class SolidParticipant {
  public:
   SolidParticipant(const Partner& partner, const CouplingOptions& options,
                    const CouplingClock& clock);
-  /// Collective: the fluid's ownership (its grid and ranks), which sizes the IB points.
+  /// Collective: the fluid's ownership (its grid and ranks), which sizes the IB points, and the
+  /// offset into the wall it wants them at (wall_offset()).
   const Ownership& connect();
+  double wall_offset() const { return wall_offset_; }  ///< cm
   /// The points at t_0, at rest: `ids` and `areas` are kept; `x` is 3 per point (cm).
   void initialize(std::vector<long> ids, std::vector<double> areas, const std::vector<double>& x);
   /// The window's force on the wall at the points (3 per point, dyn): FluidLoad samples it.
@@ -66,7 +68,8 @@ class SolidParticipant {
   const Partner& partner_;
   CouplingOptions options_;
   CouplingClock clock_;
-  std::optional<Ownership> ownership_;  // from initialize()
+  std::optional<Ownership> ownership_;  // from connect()
+  double wall_offset_ = 0;
   PointRouter router_;
   ForceHistory history_;
   std::optional<AitkenRelaxation> aitken_;  // the scene's acceleration, one of the two

@@ -22,6 +22,7 @@
 #include "common/log.hpp"
 #include "common/scene.hpp"
 #include "common/summary.hpp"
+#include "common/xdmf_merge.hpp"
 #include "coupler/coupling_options.hpp"
 #include "coupler/partner_watch.hpp"
 #include "fluid/checkpoint.hpp"
@@ -269,7 +270,8 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out,
   std::unique_ptr<CoupledWall> coupled;
   if (partner) {
     participant = std::make_unique<coupler::FluidParticipant>(*partner);
-    participant->initialize(ownership(s.grid, dec));
+    participant->initialize(ownership(s.grid, dec),
+                            s.retraction * std::min({s.grid.h(0), s.grid.h(1), s.grid.h(2)}));
     coupled = std::make_unique<CoupledWall>(ns, *s.ib, *participant,
                                             coupling->scheme == coupler::Scheme::kImplicit);
   }
@@ -548,6 +550,7 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out,
   }
   if (coupled) {
     summary.set("coupling", "ib_points", coupled_points);
+    summary.set("files", "coupled", std::string("coupled.xdmf"));
     summary.set("coupling", "fluid_repeats", coupled->repeats());
     summary.set("coupling", "slip_at_end", coupled->max_slip());
     const auto f = coupled->force_on_wall();
@@ -686,8 +689,11 @@ int main(int argc, char** argv) {
   if (!together) MPI_Abort(MPI_COMM_WORLD, status);
   if (partner) {
     MPI_Barrier(partner->inter());
-    if (rank == 0 && !out.empty())
+    if (rank == 0 && !out.empty()) {
+      merge_xdmf({out / "fields.xdmf", out / "solid_fields.xdmf", out / "solid_ib_points.xdmf"},
+                 out / "coupled.xdmf");
       merge_summaries(out / "summary.fluid.yaml", out / "summary.solid.yaml", out / "summary.yaml");
+    }
   }
   if (errors != MPI_COMM_NULL) MPI_Comm_free(&errors);
   if (comm != MPI_COMM_NULL) MPI_Comm_free(&comm);

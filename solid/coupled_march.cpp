@@ -25,6 +25,65 @@ std::vector<double> point_positions(const geometry::IbPointSet& points,
 
 namespace {
 
+std::array<double, 3> at(const std::vector<double>& x, int node) {
+  const auto i = 3 * static_cast<std::size_t>(node);
+  return {x[i], x[i + 1], x[i + 2]};
+}
+
+// The parent quad's normal from its diagonals (corners (r, j), (r + 1, j), (r + 1, j + 1),
+// (r, j + 1)), unnormalised.
+std::array<double, 3> quad_normal(const geometry::IbPointSet& points,
+                                  const std::vector<int>& lumen_nodes, long p,
+                                  const std::vector<double>& x) {
+  std::array<std::array<double, 3>, 4> c;
+  for (int k = 0; k < 4; ++k)
+    c[k] = at(x, lumen_nodes[points.node[4 * p + k]]);
+  const std::array<double, 3> a{c[2][0] - c[0][0], c[2][1] - c[0][1], c[2][2] - c[0][2]};
+  const std::array<double, 3> b{c[3][0] - c[1][0], c[3][1] - c[1][1], c[3][2] - c[1][2]};
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+}  // namespace
+
+LumenPoints::LumenPoints(const geometry::IbPointSet& points, std::vector<int> lumen_nodes,
+                         int columns, const std::vector<double>& x_ref, double offset)
+    : points_(points), lumen_nodes_(std::move(lumen_nodes)), offset_(offset) {
+  UROSIM_CHECK(columns > 0, "coupler: a lumen grid of ", columns, " columns");
+  // Into the wall is away from the lumen's axis: from the centre of the point's two rings.
+  const std::vector<double> p0 = point_positions(points, lumen_nodes_, x_ref);
+  outward_.resize(static_cast<std::size_t>(points.size()));
+  for (long p = 0; p < points.size(); ++p) {
+    const int ring = points.node[4 * p] / columns;
+    std::array<double, 3> centre{};
+    for (int r : {ring, ring + 1})
+      for (int j = 0; j < columns; ++j) {
+        const auto y = at(x_ref, lumen_nodes_[static_cast<std::size_t>(r * columns + j)]);
+        for (int d = 0; d < 3; ++d)
+          centre[d] += y[d] / (2.0 * columns);
+      }
+    const auto n = quad_normal(points, lumen_nodes_, p, x_ref);
+    double dot = 0;
+    for (int d = 0; d < 3; ++d)
+      dot += n[d] * (p0[3 * p + d] - centre[d]);
+    outward_[static_cast<std::size_t>(p)] = dot >= 0 ? 1 : -1;
+  }
+}
+
+std::vector<double> LumenPoints::positions(const std::vector<double>& x) const {
+  std::vector<double> out = point_positions(points_, lumen_nodes_, x);
+  if (offset_ == 0) return out;
+  for (long p = 0; p < points_.size(); ++p) {
+    const auto n = quad_normal(points_, lumen_nodes_, p, x);
+    const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    const double s = outward_[static_cast<std::size_t>(p)] * offset_ / len;
+    for (int d = 0; d < 3; ++d)
+      out[3 * p + d] += s * n[d];
+  }
+  return out;
+}
+
+namespace {
+
 double relative(const std::array<double, 3>& a, const std::array<double, 3>& b) {
   double off = 0, scale = 0;
   for (int d = 0; d < 3; ++d) {
@@ -37,8 +96,7 @@ double relative(const std::array<double, 3>& a, const std::array<double, 3>& b) 
 }  // namespace
 
 CoupledMarchFigures march_coupled(SolidSolver& solver, FluidLoad& load,
-                                  const geometry::IbPointSet& points,
-                                  const std::vector<int>& lumen_nodes,
+                                  const geometry::IbPointSet& points, const LumenPoints& lumen,
                                   coupler::SolidParticipant& participant,
                                   const coupler::CouplingClock& clock, double end_time, double ramp,
                                   const std::function<void(const SolidSolver&)>& record) {
@@ -71,8 +129,9 @@ CoupledMarchFigures march_coupled(SolidSolver& solver, FluidLoad& load,
       fig.impulse_mismatch = std::max(fig.impulse_mismatch, relative(kicks, stated));
       const double t_end = clock.window_start(w + 1);
       const double factor = ramp > 0 ? std::min(1.0, t_end / ramp) : 1.0;
-      done = participant.advance(point_positions(points, lumen_nodes, solver.state().x),
-                                 point_positions(points, lumen_nodes, solver.velocity_now(factor)));
+      done = participant.advance(
+          lumen.positions(solver.state().x),
+          point_positions(points, lumen.lumen_nodes(), solver.velocity_now(factor)));
       if (!done) solver.restore(saved);
     }
     fig.substeps += n;

@@ -23,6 +23,25 @@ std::vector<double> point_positions(const geometry::IbPointSet& points,
                                     const std::vector<int>& lumen_nodes,
                                     const std::vector<double>& x);
 
+/// The lumen's IB points as the fluid holds them: interpolated from the lumen nodes, then moved
+/// `offset` along the wall's normal into the wall (the fluid's retraction: the kernel's effective
+/// no-slip wall lies inside the fluid from its points, so retracted points put it on the solid's
+/// surface). The normal is each point's parent quad's, from its diagonals, in the current shape.
+class LumenPoints {
+ public:
+  /// `columns`: the lumen grid's nodes per ring; `lumen_nodes` as for point_positions.
+  LumenPoints(const geometry::IbPointSet& points, std::vector<int> lumen_nodes, int columns,
+              const std::vector<double>& x_ref, double offset);
+  std::vector<double> positions(const std::vector<double>& x) const;  ///< 3 per point (cm)
+  const std::vector<int>& lumen_nodes() const { return lumen_nodes_; }
+
+ private:
+  const geometry::IbPointSet& points_;
+  std::vector<int> lumen_nodes_;
+  double offset_;
+  std::vector<signed char> outward_;  // +1 where the quad's diagonal normal points into the wall
+};
+
 struct CoupledMarchFigures {
   double substep_mismatch = 0;  ///< max |node total - point total| / |point total|, substeps
   double impulse_mismatch = 0;  ///< max |kicks' impulse - history's| / |history's|, windows
@@ -32,8 +51,7 @@ struct CoupledMarchFigures {
 /// Marches `solver` (whose effects hold `load`) to `end_time` in the clock's windows; `record`
 /// after each accepted window. `ramp` (s, 0: none) scales every load as in a dynamic run.
 CoupledMarchFigures march_coupled(SolidSolver& solver, FluidLoad& load,
-                                  const geometry::IbPointSet& points,
-                                  const std::vector<int>& lumen_nodes,
+                                  const geometry::IbPointSet& points, const LumenPoints& lumen,
                                   coupler::SolidParticipant& participant,
                                   const coupler::CouplingClock& clock, double end_time, double ramp,
                                   const std::function<void(const SolidSolver&)>& record);

@@ -161,17 +161,20 @@ int run(const Args& args, Summary& summary, fs::path& out, const coupler::Partne
   std::optional<coupler::SolidParticipant> participant;
   geometry::IbPointSet points;
   std::vector<int> lumen_nodes;
+  std::optional<LumenPoints> lumen;
   FluidLoad* fluid_load = nullptr;
   if (partner) {
     participant.emplace(*partner, *coupling, *clock);
     const auto& h = participant->connect().spacing();
     points =
         lumen_ib_points(model.mesh(), setup.ib_points_h.value_or(std::min({h[0], h[1], h[2]})));
-    lumen_nodes = lumen_grid(model.mesh()).node;
+    const LumenGrid grid = lumen_grid(model.mesh());
+    lumen_nodes = grid.node;
+    lumen.emplace(points, lumen_nodes, grid.columns, model.mesh().x, participant->wall_offset());
     auto load = std::make_unique<FluidLoad>(points, lumen_nodes, participant->history());
     fluid_load = load.get();
     effects.push_back(std::move(load));
-    participant->initialize(points.id, points.area, points.x);
+    participant->initialize(points.id, points.area, lumen->positions(model.mesh().x));
     summary.set("resolution", "ib_points", points.size());
     log_info("solid: coupled, ", points.size(), " IB points, ", clock->substeps(), " substeps of ",
              dt, " s a fluid step of ", clock->fluid_dt(), " s");
@@ -187,6 +190,18 @@ int run(const Args& args, Summary& summary, fs::path& out, const coupler::Partne
   // Coupled, the fluid's files take the plain names; the solid's carry its own.
   const std::string prefix = partner ? "solid_" : "";
   TetFieldWriter fields(out, prefix + "fields", model.num_nodes(), tets);
+  // Coupled: the IB points where the wall puts them, at every fields output (the merged XDMF
+  // shows them with the fluid's grid and the solid's mesh).
+  std::unique_ptr<TetFieldWriter> ib_fields;
+  if (partner)
+    ib_fields = std::make_unique<TetFieldWriter>(
+        out, "solid_ib_points", static_cast<std::size_t>(points.size()), std::span<const int>());
+  const auto write_out = [&](const SolidSolver& s) {
+    write_fields(fields, s);
+    if (ib_fields)
+      ib_fields->write(s.state().time, lumen->positions(s.state().x), {{"area", 1, points.area}},
+                       {});
+  };
   UreterDiagnostics ureter(model.mesh(), std::move(ureter_output));
   ureter.open(out);
   std::vector<std::string> columns({"time_s", "kinetic_energy", "external_work", "damping_work",
@@ -195,7 +210,7 @@ int run(const Args& args, Summary& summary, fs::path& out, const coupler::Partne
                                     "internal_work"});
   if (ureter.observe_node() >= 0) columns.push_back("von_mises_observe_node");
   CsvWriter series(out / (prefix + "series.csv"), columns);
-  write_fields(fields, solver);
+  write_out(solver);
   double next_fields = setup.fields_every, next_series = 0;
   long last_fields_step = 0;
   std::size_t next_snapshot = 0;
@@ -225,7 +240,7 @@ int run(const Args& args, Summary& summary, fs::path& out, const coupler::Partne
          ++next_snapshot)
       write = true;
     if (write && s.state().step != last_fields_step) {
-      write_fields(fields, s);
+      write_out(s);
       last_fields_step = s.state().step;
     }
   };
@@ -269,7 +284,7 @@ int run(const Args& args, Summary& summary, fs::path& out, const coupler::Partne
     Progress progress(setup.end_time, "t");
     CoupledMarchFigures figures;
     try {
-      figures = march_coupled(solver, *fluid_load, points, lumen_nodes, *participant, *clock,
+      figures = march_coupled(solver, *fluid_load, points, *lumen, *participant, *clock,
                               setup.end_time, setup.relaxation.ramp, [&](const SolidSolver& s) {
                                 record(s);
                                 progress.update(s.state().time, s.state().step);
@@ -306,7 +321,7 @@ int run(const Args& args, Summary& summary, fs::path& out, const coupler::Partne
       summary.set("time_step", "max_dt", max_dt);
     }
   }
-  if (solver.state().step != last_fields_step) write_fields(fields, solver);
+  if (solver.state().step != last_fields_step) write_out(solver);
 
   // 7. Results: the wall, the ureter (smoothed probes, pulse metrics; files renamed complete),
   // the energy balance, the effects; effect shares, cost.
@@ -334,6 +349,7 @@ int run(const Args& args, Summary& summary, fs::path& out, const coupler::Partne
               1e9 * solver.timers().total("internal_forces") /
                   std::max(1.0, static_cast<double>(solver.state().step) * model.num_tets()));
   summary.set("files", partner ? "solid_fields" : "fields", prefix + "fields.xdmf");
+  if (partner) summary.set("files", "solid_ib_points", std::string("solid_ib_points.xdmf"));
   summary.set("files", partner ? "solid_series" : "series", prefix + "series.csv");
   if (!ureter.options().probes.empty()) summary.set_list("files", "plots", plot_probes(out));
   return 0;

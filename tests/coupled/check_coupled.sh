@@ -52,6 +52,14 @@ done
 w=$(value "$s" coupling.windows) n=$(value "$s" coupling.solid_substeps) st=$(value "$s" steps.solid)
 if [[ $w == 5 && $n == 30 && $st == 30 ]]; then ok "6 substeps x 5 windows = 30 solid steps";
 else fail "substeps: windows $w, substeps $n, solid steps $st"; fi
+if "$py" - "$work/a/coupled.xdmf" <<'PYEOF'
+import sys, xml.etree.ElementTree as ET
+domain = ET.parse(sys.argv[1]).getroot().find('Domain')
+names = [g.get('Name') for g in domain.findall('Grid')]
+sys.exit(0 if names == ['fields', 'solid_fields', 'solid_ib_points'] else 1)
+PYEOF
+then ok "coupled.xdmf: the fluid grid, the solid mesh and the IB points in one Domain"
+else fail "coupled.xdmf"; fi
 if cmp -s "$work/a/series.csv" "$work/b/series.csv" &&
    cmp -s "$work/a/solid_series.csv" "$work/b/solid_series.csv"; then
   ok "repeated run bit-identical (fluid and solid series)"; else fail "repeated run differs"; fi

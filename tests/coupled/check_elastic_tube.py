@@ -9,8 +9,8 @@ usage: check_elastic_tube.py COUPLED_DIR ALONE_DIR
 2. The volume that entered through the two openings (the fluid's flow through the lumen's
    discs on the end faces, integrated) equals the lumen's volume change (the solid's rings)
    within 2% at the end.
-3. The settling time, the e-folding time of the volume's approach (fitted where the deficit is
-   between 50% and 5%), within 30% of R_hyd C in the form this tube takes: R_hyd = 8 mu L /
+3. The settling time, the e-folding time of the volume's approach to its own asymptote (fitted
+   past half the change), within 30% of R_hyd C in the form this tube takes: R_hyd = 8 mu L /
    (pi r^4) and C = dV/dp spread along the tube as the solid alone gives it ring by ring (zero
    at the clamped ends), fed from both openings: the slowest mode of that Poiseuille line,
    C'(z) dp/dt = d2p/dz2 / R', which for a uniform C' is R_hyd C / pi^2 (the lumped R_hyd C is
@@ -82,15 +82,23 @@ print(f'entered through the openings {v_in:.6e} cm3 against the lumen\'s change 
       f'{100 * e2:.2f}% (bound 2%)')
 if not e2 < 0.02: fails.append('entered volume off the lumen\'s change by more than 2%')
 
-# 3. The settling time.
-deficit = (dv_static - dvs) / dv_static
-fit = (deficit < 0.5) & (deficit > 0.05)
-if fit.sum() < 4:
-    fails.append(f'settling: only {fit.sum()} samples with the deficit between 50% and 5%')
+# 3. The settling time: V(t) = V_inf - A exp(-t / tau) fitted (least squares in V_inf and A for
+# each tau of a fine scan) where the volume has passed half its last value, its own asymptote
+# (the end state's few per cent from the solid alone's would bias a fit against that).
+fit = dvs >= 0.5 * dvs[-1]
+if fit.sum() < 6:
+    fails.append(f'settling: only {fit.sum()} samples past half the volume change')
     tau = float('nan')
 else:
-    slope = np.polyfit(times[fit], np.log(deficit[fit]), 1)[0]
-    tau = -1.0 / slope
+    best = None
+    for trial in np.geomspace(1e-4, 1.0, 4001):
+        design = np.vstack([np.ones(fit.sum()), -np.exp(-times[fit] / trial)]).T
+        coef = np.linalg.lstsq(design, dvs[fit], rcond=None)[0]
+        r2 = float(np.sum((design @ coef - dvs[fit]) ** 2))
+        if best is None or r2 < best[0]:
+            best = (r2, trial, coef[0])
+    tau, v_inf = best[1], best[2]
+    print(f'fitted asymptote {v_inf:.6e} cm3 ({100 * (v_inf - dv_static) / dv_static:+.2f}% from the solid alone)')
 radius = math.sqrt(a0_st.mean() / math.pi)
 length = s_st[-1] - s_st[0]
 r_hyd = 8 * mu * length / (math.pi * radius ** 4)
