@@ -131,14 +131,18 @@ void read_immersed_boundary(const Node& fluid, FluidSetup& s, const std::filesys
         !o.half_distribution || method != "conjugate_gradient", ib->path_of("distribution"),
         ": half spreads each point's force to its wall's side only, so spreading is no ",
         "longer interpolation's adjoint, which conjugate_gradient needs; use multi_direct");
-    s.retraction =
-        ib->quantity("retraction", Dim::none,
-                     o.half_distribution ? kHalfDistributionRetraction : kDefaultRetraction);
+    // A coupled wall's points stay on the solid's surface by default: retracted, they hold the
+    // pressure over a larger surface (the coupled tube at 0.4 h: its volume change 6.5% above
+    // the solid alone's, 3.0% at 0; the volume entered off the lumen's by 8.0%, 1.7% at 0).
+    s.retraction = ib->quantity("retraction", Dim::none,
+                                coupled               ? 0.0
+                                : o.half_distribution ? kHalfDistributionRetraction
+                                                      : kDefaultRetraction);
     UROSIM_CHECK(s.retraction >= 0 && s.retraction <= 1, ib->path_of("retraction"), ": ",
                  s.retraction, " must lie in [0, 1] (a share of the smallest cell size)");
     ib->done();
   } else {
-    s.retraction = kDefaultRetraction;
+    s.retraction = coupled ? 0.0 : kDefaultRetraction;
   }
   const double h = std::min({s.grid.h(0), s.grid.h(1), s.grid.h(2)});
   for (const Node& item : effects) {

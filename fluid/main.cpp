@@ -427,6 +427,7 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out,
   // Coupled, the solid's word ends the run; each step stands once the next word is not a repeat.
   coupler::WindowAction word = coupled ? coupled->receive() : coupler::WindowAction::kStep;
   long coupled_points = coupled ? coupled->points() : 0;
+  double coupled_wait = 0;  // s in receive(): the solid's substeps and the exchange
   while (coupled ? word != coupler::WindowAction::kFinish
                  : ns.state().time < s.end_time * (1 - 1e-12)) {
     if (s.max_steps > 0 && steps >= s.max_steps) break;
@@ -458,7 +459,9 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out,
       IbStepResult r;
       do {
         r = coupled->step(dt);
+        const double w0 = wall_now();
         word = coupled->receive();
+        coupled_wait += wall_now() - w0;
       } while (word == coupler::WindowAction::kRepeat);
       last = r.pressure;
       ib_stats.add(r);
@@ -551,6 +554,10 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out,
   if (coupled) {
     summary.set("coupling", "ib_points", coupled_points);
     summary.set("files", "coupled", std::string("coupled.xdmf"));
+    // The step's cost with the solid's share apart: the window's fluid steps (repeats
+    // included) and the wait for the solid's word and points.
+    summary.set("cost", "coupling_fluid_wait_s", coupled_wait);
+    summary.set("cost", "coupling_fluid_steps_s", step_seconds - coupled_wait);
     summary.set("coupling", "fluid_repeats", coupled->repeats());
     summary.set("coupling", "slip_at_end", coupled->max_slip());
     const auto f = coupled->force_on_wall();

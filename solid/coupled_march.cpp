@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/error.hpp"
+#include "common/log.hpp"
 
 namespace urosim::solid {
 
@@ -116,7 +117,9 @@ CoupledMarchFigures march_coupled(SolidSolver& solver, FluidLoad& load,
       for (long k = 0; k < n; ++k) {
         const double t = clock.time(w * n + k);
         const double factor = ramp > 0 ? std::min(1.0, (t + clock.solid_dt()) / ramp) : 1.0;
+        const double t0 = wall_now();
         solver.step(factor);
+        fig.substep_seconds += wall_now() - t0;
         fig.substep_mismatch =
             std::max(fig.substep_mismatch, relative(load.node_total(), load.point_total()));
         const double s = static_cast<double>(k) * ds;
@@ -129,9 +132,11 @@ CoupledMarchFigures march_coupled(SolidSolver& solver, FluidLoad& load,
       fig.impulse_mismatch = std::max(fig.impulse_mismatch, relative(kicks, stated));
       const double t_end = clock.window_start(w + 1);
       const double factor = ramp > 0 ? std::min(1.0, t_end / ramp) : 1.0;
+      const double t1 = wall_now();
       done = participant.advance(
           lumen.positions(solver.state().x),
           point_positions(points, lumen.lumen_nodes(), solver.velocity_now(factor)));
+      fig.exchange_seconds += wall_now() - t1;
       if (!done) solver.restore(saved);
     }
     fig.substeps += n;
@@ -163,6 +168,10 @@ void report_coupling(const coupler::CouplingOptions& options, const coupler::Cou
   } else {
     summary.set("coupling", "extrapolation", static_cast<long>(options.extrapolation));
   }
+  // Where the solid's wall time goes: its substeps (repeats included), and the exchanges, which
+  // hold the fluid's step (the solid waits for it).
+  summary.set("cost", "coupling_solid_substeps_s", figures.substep_seconds);
+  summary.set("cost", "coupling_exchange_and_fluid_s", figures.exchange_seconds);
   summary.set("conservation", "substep_force_mismatch", figures.substep_mismatch);
   summary.set("conservation", "window_impulse_mismatch", figures.impulse_mismatch);
   summary.set("conservation", "spread_force_mismatch", stats.spread_mismatch);

@@ -46,6 +46,8 @@ struct CoupledMarchFigures {
   double substep_mismatch = 0;  ///< max |node total - point total| / |point total|, substeps
   double impulse_mismatch = 0;  ///< max |kicks' impulse - history's| / |history's|, windows
   long substeps = 0;            ///< solid steps taken in accepted windows (repeats not counted)
+  double substep_seconds = 0;   ///< wall time in the substeps, repeats included
+  double exchange_seconds = 0;  ///< wall time in advance(): the exchanges and the fluid's step
 };
 
 /// Marches `solver` (whose effects hold `load`) to `end_time` in the clock's windows; `record`

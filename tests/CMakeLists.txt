@@ -58,7 +58,7 @@ add_test(NAME coupled_mpmd
                  ${PROJECT_BINARY_DIR} ${MPIEXEC_EXECUTABLE})
 set_tests_properties(coupled_mpmd PROPERTIES LABELS integration TIMEOUT 600 PROCESSORS 2)
 # Test 1: the coupled elastic tube settles as its solid alone, the volume balances, the
-# settling time is R_hyd C's (issue 6); about 15 min on 2 cores.
+# settling time is R_hyd C's (issue 6); about 7 min on 2 cores.
 add_test(NAME coupled_elastic_tube
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/coupled/run_elastic_tube.sh ${PROJECT_SOURCE_DIR}
                  ${PROJECT_BINARY_DIR})

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 6, test 1 (ctest coupled_elastic_tube, label long: about 15 min on 2 cores): the solid
+# Issue 6, test 1 (ctest coupled_elastic_tube, label long: about 7 min on 2 cores): the solid
 # alone under 10 Ba on its lumen, the coupled tube, then check_elastic_tube.py compares them.
 # Usage: run_elastic_tube.sh ROOT BUILD [OUT]
 set -eu
