@@ -159,6 +159,15 @@ void NavierStokes::advance_plane(int c, std::size_t q, int k, const double* hn, 
   const double rho = props_.density, dt = dt_;
   const double inv_h = 1.0 / grid_.h(c), f = props_.body_force[c] / rho;
   const double alpha = cn ? 2.0 / (props_.nu() * dt) : 0.0;
+  // CG's start for the Helmholtz solve: u^n + r / D, with r = alpha (explicit_part + 2 viscous)
+  // the residual of u^n and D = alpha + 2 sum 1 / h^2 the diagonal off the walls (a Jacobi
+  // sweep, its modes all damped). From u^n itself CG took a fifth more iterations at the 64^3
+  // cavity; the whole explicit step (1 / alpha for 1 / D) grows the stiff modes once
+  // nu dt / h^2 > 1/6, and a steady run then never settles to 1e-13.
+  double diagonal = alpha;
+  for (int d = 0; d < 3; ++d)
+    diagonal += 2.0 / (grid_.h(d) * grid_.h(d));
+  const double start = cn ? alpha / diagonal : 0.0;
   Box plane = hp.box();
   plane.lo[2] = k;
   plane.hi[2] = k + 1;
@@ -173,7 +182,9 @@ void NavierStokes::advance_plane(int c, std::size_t q, int k, const double* hn, 
     const double explicit_part = dt * (extrapolated + pressure + forced);
     if (cn) {
       CellField& half = helmholtz_rhs_[c][q];
-      half(i, j, kk) = alpha * (uc(i, j, kk) + explicit_part + dt * half(i, j, kk));
+      const double viscous = dt * half(i, j, kk);
+      half(i, j, kk) = alpha * (uc(i, j, kk) + explicit_part + viscous);
+      uc(i, j, kk) += start * (explicit_part + 2 * viscous);
     } else {
       uc(i, j, kk) += explicit_part;
     }
@@ -217,9 +228,12 @@ void NavierStokes::predict(double dt) {
     }
   }
   const double t1 = wall_now();
-  if (cn)
+  if (cn) {
+    // The fixed rows' right-hand sides are read from u: their values, not the start's.
+    bc_.set_fixed(state_.u, dec_);
     for (int c = 0; c < 3; ++c)
       viscous_solve(c, dt);
+  }
   const double t2 = wall_now();
   if (damping_)
     for (int c = 0; c < 3; ++c)
