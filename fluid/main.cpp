@@ -15,6 +15,7 @@
 #include <fstream>
 #include <limits>
 #include <memory>
+#include <optional>
 
 #include "common/cli.hpp"
 #include "common/error.hpp"
@@ -138,13 +139,16 @@ double max_speed(const NavierStokes& ns) {
   return max_all(m, ns.decomposition().comm());
 }
 
+// Half rho u^2 over the faces, each face standing for a cell volume, from sum u^2 there.
+double kinetic_energy(const NavierStokes& ns, double sum_u2) {
+  return 0.5 * ns.properties().density * ns.grid().cell_volume() * sum_u2;
+}
+
 double kinetic_energy(const NavierStokes& ns) {
-  // Half rho u^2 over the faces, each face standing for a cell volume.
   double e = 0;
   for (const auto& c : ns.state().u)
     for_each_value(c, [&](int, int, int, double v) { e += v * v; });
-  return 0.5 * ns.properties().density * ns.grid().cell_volume() *
-         sum_all(e, ns.decomposition().comm());
+  return kinetic_energy(ns, sum_all(e, ns.decomposition().comm()));
 }
 
 /// The cell-centred velocity and pressure at a point (the cell that holds it; zero in a removed
@@ -344,8 +348,7 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out,
          next_checkpoint = ns.state().time + s.checkpoint_every;
   SolveResult last{};
   double last_div = 0;
-  const auto record = [&](double dt) {
-    const double vmax = max_speed(ns), ke = kinetic_energy(ns);
+  const auto record = [&](double dt, double vmax, double ke) {
     std::vector<double> row{
         ns.state().time,        dt,      vmax, ke, static_cast<double>(last.iterations),
         last.relative_residual, last_div};
@@ -366,7 +369,7 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out,
     }
   };
   write_fields();
-  record(0.0);
+  record(0.0, max_speed(ns), kinetic_energy(ns));
   next_series += series_every;
 
   // 4. March to time.end (or a steady state, or time.max_steps).
@@ -428,10 +431,12 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out,
   coupler::WindowAction word = coupled ? coupled->receive() : coupler::WindowAction::kStep;
   long coupled_points = coupled ? coupled->points() : 0;
   double coupled_wait = 0;  // s in receive(): the solid's substeps and the exchange
+  // The last step's scan, of the u the next step starts from.
+  std::optional<FlowScan> scan;
   while (coupled ? word != coupler::WindowAction::kFinish
                  : ns.state().time < s.end_time * (1 - 1e-12)) {
     if (s.max_steps > 0 && steps >= s.max_steps) break;
-    const StepLimits lim = ns.limits();
+    const StepLimits lim = scan ? scan->limits : ns.limits();
     double dt = 0;
     if (s.dt) {
       dt = *s.dt;
@@ -494,7 +499,8 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out,
     dt_min = std::min(dt_min, dt);
     dt_max = std::max(dt_max, dt);
 
-    const std::string bad = blow_up(ns, s.velocity_bound);
+    scan = ns.scan(s.velocity_bound);
+    const std::string bad = scan->beyond_bound ? blow_up(ns, s.velocity_bound) : std::string();
     if (!bad.empty()) {
       const long step = ns.state().step;
       const double t = ns.state().time;
@@ -506,8 +512,8 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out,
                          " cm/s); fields.xdmf holds the last good step, t = ", good_time,
                          " s; lower time.fluid_dt or fluid_safety"));
     }
-    last_div = ns.max_divergence();
-    const double vmax = max_speed(ns);
+    last_div = scan->max_divergence;
+    const double vmax = scan->max_speed;
     if (vmax > 0) div_scaled_max = std::max(div_scaled_max, last_div * h_min / vmax);
     if (s.steady) {
       const double change = max_all(exact.change(ns.state()), comm);
@@ -518,7 +524,7 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out,
                              : steady || t >= s.end_time * (1 - 1e-12) ||
                                    (s.max_steps > 0 && steps >= s.max_steps);
     if (t >= next_series - 1e-12 * dt || end) {
-      record(dt);
+      record(dt, vmax, kinetic_energy(ns, scan->sum_u2));
       while (next_series <= t + 1e-12 * dt)
         next_series += series_every;
     }

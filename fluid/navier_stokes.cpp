@@ -467,8 +467,12 @@ StepLimits NavierStokes::limits() const {
   }
   double all = 0;
   MPI_Allreduce(&rate, &all, 1, MPI_DOUBLE, MPI_MAX, dec_.comm());
+  return limits_of(all);
+}
+
+StepLimits NavierStokes::limits_of(double rate) const {
   // The boundaries' speeds (a lid, an inflow) are the flow's too, before it has them.
-  all = std::max(all, boundary_rate_);
+  const double all = std::max(rate, boundary_rate_);
   StepLimits l;
   l.convective = all > 0 ? 1.0 / all : std::numeric_limits<double>::infinity();
   double sum = 0;
@@ -477,6 +481,61 @@ StepLimits NavierStokes::limits() const {
   l.viscous = options_.crank_nicolson ? std::numeric_limits<double>::infinity()
                                       : 1.0 / (4.0 * props_.nu() * sum);
   return l;
+}
+
+FlowScan NavierStokes::scan(double velocity_bound) const {
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::array<double, 3> h{grid_.h(0), grid_.h(1), grid_.h(2)};
+  // max |div u|, the convective rate (limits()), max |u|, a value beyond the bound (0 or 1).
+  std::array<double, 4> local{}, all{};
+  for (std::size_t q = 0; q < state_.p.size(); ++q) {
+    const CellField& p = state_.p[q];
+    const View vp(p);
+    const std::array<View, 3> v{View(state_.u[0][q]), View(state_.u[1][q]), View(state_.u[2][q])};
+    const long s1 = v[1].stride(1), s2 = v[2].stride(2);
+    const Box& b = p.box();
+    for (int k = b.lo[2]; k < b.hi[2]; ++k)
+      for (int j = b.lo[1]; j < b.hi[1]; ++j) {
+        const double* u0 = state_.u[0][q].data().data() + v[0].index(b.lo[0], j, k);
+        const double* u1 = state_.u[1][q].data().data() + v[1].index(b.lo[0], j, k);
+        const double* u2 = state_.u[2][q].data().data() + v[2].index(b.lo[0], j, k);
+        const double* pr = p.data().data() + vp.index(b.lo[0], j, k);
+        for (int i = 0; i < b.size(0); ++i) {
+          const double div = (u0[i + 1] - u0[i]) / h[0] + (u1[i + s1] - u1[i]) / h[1] +
+                             (u2[i + s2] - u2[i]) / h[2];
+          local[0] = std::max(local[0], std::abs(div));
+          const double s = std::max(std::abs(u0[i]), std::abs(u0[i + 1])) / h[0] +
+                           std::max(std::abs(u1[i]), std::abs(u1[i + s1])) / h[1] +
+                           std::max(std::abs(u2[i]), std::abs(u2[i + s2])) / h[2];
+          local[1] = std::max(local[1], s);
+          if (!std::isfinite(pr[i])) local[3] = 1;
+        }
+      }
+  }
+  double sum = 0;
+  for (int c = 0; c < 3; ++c)
+    for (const CellField& f : state_.u[c]) {
+      const View vf(f);
+      const Box& b = f.box();
+      for (int k = b.lo[2]; k < b.hi[2]; ++k)
+        for (int j = b.lo[1]; j < b.hi[1]; ++j) {
+          const double* row = f.data().data() + vf.index(b.lo[0], j, k);
+          for (int i = 0; i < b.size(0); ++i) {
+            const double x = row[i], a = std::abs(x);
+            local[2] = std::max(local[2], a);
+            sum += x * x;
+            if ((std::isfinite(x) ? a : inf) > velocity_bound) local[3] = 1;
+          }
+        }
+    }
+  MPI_Allreduce(local.data(), all.data(), 4, MPI_DOUBLE, MPI_MAX, dec_.comm());
+  FlowScan out;
+  MPI_Allreduce(&sum, &out.sum_u2, 1, MPI_DOUBLE, MPI_SUM, dec_.comm());
+  out.max_divergence = all[0];
+  out.limits = limits_of(all[1]);
+  out.max_speed = all[2];
+  out.beyond_bound = all[3] > 0;
+  return out;
 }
 
 }  // namespace urosim::fluid

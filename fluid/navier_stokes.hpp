@@ -63,6 +63,16 @@ struct StepLimits {
   double smallest() const { return convective < viscous ? convective : viscous; }
 };
 
+/// What the end of a step looks at, from one pass over the faces and one over the cells.
+struct FlowScan {
+  double max_divergence = 0;  ///< as max_divergence()
+  StepLimits limits;          ///< as limits()
+  double max_speed = 0;       ///< max |u| over the faces (NaNs passed over)
+  double sum_u2 = 0;          ///< sum of u^2 over the faces
+  /// A velocity beyond the bound (or not finite while the bound is), or a pressure not finite.
+  bool beyond_bound = false;
+};
+
 class NavierStokes {
  public:
   NavierStokes(const Grid& grid, const Decomposition& dec, const BoundaryConditions& bc,
@@ -117,6 +127,9 @@ class NavierStokes {
 
   /// max |div u| over the cells (1/s). Collective.
   double max_divergence() const;
+  /// max_divergence(), limits() and the velocity's extremes in two passes and two reductions,
+  /// where each alone makes its own. Collective.
+  FlowScan scan(double velocity_bound) const;
   /// div u of cell (i, j, k) of local patch q (ghosts filled).
   double divergence(std::size_t q, int i, int j, int k) const;
   /// The exchange plans of the cell-centred fields and the faces of direction d.
@@ -128,6 +141,7 @@ class NavierStokes {
   void fill_velocity();
   void fill_pressure(PatchField& p, bool increment);
   void viscous_solve(int c, double dt);
+  StepLimits limits_of(double rate) const;
   Grid grid_;
   const Decomposition& dec_;
   const BoundaryConditions& bc_;
