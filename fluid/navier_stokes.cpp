@@ -50,6 +50,7 @@ NavierStokes::NavierStokes(const Grid& grid, const Decomposition& dec, const Bou
   state_.p = PatchField(cells, ghosts);
   rhs_ = PatchField(cells, 0);
   increment_ = PatchField(options.crank_nicolson ? cells : none, ghosts);
+  increment_prev_ = PatchField(options.crank_nicolson ? cells : none, 0);
   UROSIM_CHECK(props_.density > 0, "fluid.density: ", props_.density, " g/cm3 must be > 0");
   UROSIM_CHECK(props_.viscosity > 0, "fluid.viscosity: ", props_.viscosity,
                " P must be > 0 (a dynamic viscosity; water at 37 C: 0.007 P)");
@@ -225,6 +226,23 @@ void NavierStokes::predict(double dt) {
       for (int c = 0; c < 3; ++c)
         if (k > lo && holds(c, k - 1))
           advance_plane(c, q, k - 1, plane_h_[c][(k - 1) & 1].data(), r);
+    }
+  }
+  if (cn && r != 1.0) increments_ = 0;  // phi scales with dt: no history across a change
+  if (cn) {
+    // The Poisson solve starts from phi extrapolated in time, 2 phi^n - phi^(n-1), once both
+    // were solved at this dt (from phi^n before): 7.45 -> 7.0 PCG iterations a step over the
+    // 64^3 cavity's first 20 steps, 7 -> 6 from its 12th. Here, not in solve_pressure(), which
+    // the immersed boundary calls several times a step.
+    const bool extrapolate = increments_ >= 2;
+    for (std::size_t q = 0; q < increment_.size(); ++q) {
+      CellField& phi = increment_[q];
+      CellField& prev = increment_prev_[q];
+      for_each_cell(prev.box(), [&](int i, int j, int k) {
+        const double now = phi(i, j, k);
+        if (extrapolate) phi(i, j, k) = 2 * now - prev(i, j, k);
+        prev(i, j, k) = now;
+      });
     }
   }
   const double t1 = wall_now();
@@ -429,6 +447,7 @@ void NavierStokes::correct() {
     fill_pressure(state_.p, false);
   }
   fill_velocity();
+  if (cn) ++increments_;
   state_.time += dt_;
   state_.step += 1;
   state_.dt_prev = dt_;

@@ -156,6 +156,8 @@ class NavierStokes {
   // Crank-Nicolson only: the pressure increment, the Helmholtz right-hand sides and solvers, set up
   // for one dt.
   PatchField increment_;
+  PatchField increment_prev_;  // phi^(n-1), for the start of the next solve
+  int increments_ = 0;         // phi solved in a row at this dt
   std::array<PatchField, 3> helmholtz_rhs_;
   std::array<std::unique_ptr<LinearSolver>, 3> helmholtz_;
   double helmholtz_dt_ = 0;
