@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "common/error.hpp"
-#include "fluid/ghost_exchange.hpp"
 
 namespace urosim::fluid {
 
@@ -47,30 +46,14 @@ coupler::WindowAction CoupledWall::receive() {
 
 std::vector<std::array<double, 3>> CoupledWall::felt_forces() const {
   const Decomposition& dec = ns_.decomposition();
-  const IbTransfer& transfer = ib_.transfer();
-  const int ghosts = delta_ghosts(transfer.kernel());
   const auto& pts = ib_.points();
-  const auto felt = [&](std::span<const std::array<double, 3>> values) {
-    std::array<PatchField, 3> f;
-    for (int c = 0; c < 3; ++c)
-      f[c] = PatchField(centred_boxes(dec, face_centring(c)), ghosts);
-    transfer.spread(pts, values, f);
-    for (int c = 0; c < 3; ++c)
-      GhostExchange(dec, face_centring(c), ghosts).fill(f[c]);
-    std::vector<std::array<double, 3>> out(pts.size());
-    transfer.interpolate(f, pts, out);
-    return out;
-  };
   const auto& raw = ib_.point_forces();
-  std::vector<std::array<double, 3>> out = felt(raw);
-  const std::vector<std::array<double, 3>> one(pts.size(), {1.0, 1.0, 1.0});
-  const std::vector<std::array<double, 3>> weight = felt(one);
+  std::vector<std::array<double, 3>> out = ib_.felt_forces();
   // The filter keeps what the fluid feels; a uniform shift then gives back the spread total
   // exactly, so what the wall carries is what the fluid felt, reversed.
   std::array<double, 4> mine{}, all{};
   for (std::size_t p = 0; p < out.size(); ++p) {
     for (int d = 0; d < 3; ++d) {
-      out[p][d] /= weight[p][d];
       mine[d] += pts[p].volume * (raw[p][d] - out[p][d]);
     }
     mine[3] += pts[p].volume;
@@ -107,17 +90,7 @@ std::array<double, 3> CoupledWall::force_on_wall() const {
 }
 
 double CoupledWall::max_slip() {
-  ns_.apply_boundaries();
-  const auto& pts = ib_.points();
-  std::vector<std::array<double, 3>> u(pts.size());
-  ib_.transfer().interpolate(ns_.state().u, pts, u);
-  double m = 0;
-  for (std::size_t p = 0; p < pts.size(); ++p)
-    for (int d = 0; d < 3; ++d)
-      m = std::max(m, std::abs(u[p][d] - ib_.velocities()[p][d]));
-  double all = 0;
-  MPI_Allreduce(&m, &all, 1, MPI_DOUBLE, MPI_MAX, ns_.decomposition().comm());
-  return all;
+  return ib_.max_slip();
 }
 
 }  // namespace urosim::fluid

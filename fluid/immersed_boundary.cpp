@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/error.hpp"
+#include "fluid/ghost_exchange.hpp"
 #include "fluid/point_pcg.hpp"
 
 namespace urosim::fluid {
@@ -264,6 +265,45 @@ std::array<double, 3> ImmersedBoundary::total_force() const {
     for (int d = 0; d < 3; ++d)
       mine[d] += rho * points_[p].volume * force_[p][d];
   MPI_Allreduce(mine.data(), all.data(), 3, MPI_DOUBLE, MPI_SUM, ns_.decomposition().comm());
+  return all;
+}
+
+std::vector<std::array<double, 3>> ImmersedBoundary::felt_forces() const {
+  const Decomposition& dec = ns_.decomposition();
+  const IbTransfer& transfer = transfer_;
+  const int ghosts = delta_ghosts(transfer.kernel());
+  const auto& pts = points_;
+  const auto felt = [&](std::span<const std::array<double, 3>> values) {
+    std::array<PatchField, 3> f;
+    for (int c = 0; c < 3; ++c)
+      f[c] = PatchField(centred_boxes(dec, face_centring(c)), ghosts);
+    transfer.spread(pts, values, f);
+    for (int c = 0; c < 3; ++c)
+      GhostExchange(dec, face_centring(c), ghosts).fill(f[c]);
+    std::vector<std::array<double, 3>> out(pts.size());
+    transfer.interpolate(f, pts, out);
+    return out;
+  };
+  std::vector<std::array<double, 3>> out = felt(force_);
+  const std::vector<std::array<double, 3>> one(pts.size(), {1.0, 1.0, 1.0});
+  const std::vector<std::array<double, 3>> weight = felt(one);
+  for (std::size_t p = 0; p < out.size(); ++p)
+    for (int d = 0; d < 3; ++d)
+      out[p][d] /= weight[p][d];
+  return out;
+}
+
+double ImmersedBoundary::max_slip() {
+  ns_.apply_boundaries();
+  const auto& pts = points_;
+  std::vector<std::array<double, 3>> u(pts.size());
+  transfer_.interpolate(ns_.state().u, pts, u);
+  double m = 0;
+  for (std::size_t p = 0; p < pts.size(); ++p)
+    for (int d = 0; d < 3; ++d)
+      m = std::max(m, std::abs(u[p][d] - velocity_[p][d]));
+  double all = 0;
+  MPI_Allreduce(&m, &all, 1, MPI_DOUBLE, MPI_MAX, ns_.decomposition().comm());
   return all;
 }
 

@@ -95,6 +95,12 @@ class ImmersedBoundary {
   const std::vector<IbPoint>& points() const { return points_; }
   const std::vector<std::array<double, 3>>& velocities() const { return velocity_; }
   const std::vector<long>& ids() const { return ids_; }
+  /// The point forces (cm/s2, this rank's points) as the fluid feels them, I(D F) / I(D 1) per
+  /// component: the part of F that D maps to (nearly) nothing is dropped (ImmersedWalls::
+  /// felt_forces says why). Collective.
+  std::vector<std::array<double, 3>> felt_forces() const;
+  /// max |I(u) - V| over the points (cm/s) in the current field. Fills u's ghosts. Collective.
+  double max_slip();
   /// The total force on the fluid (dyn), summed over all ranks. Collective.
   std::array<double, 3> total_force() const;
   const IbTransfer& transfer() const { return transfer_; }

@@ -232,28 +232,7 @@ double ImmersedWalls::lumen_flow_rate(int w, double at) const {
 }
 
 std::vector<std::array<double, 3>> ImmersedWalls::felt_forces() const {
-  const Decomposition& dec = ns_.decomposition();
-  const IbTransfer& transfer = ib_.transfer();
-  const int ghosts = delta_ghosts(transfer.kernel());
-  const auto& pts = ib_.points();
-  const auto felt = [&](std::span<const std::array<double, 3>> values) {
-    std::array<PatchField, 3> f;
-    for (int c = 0; c < 3; ++c)
-      f[c] = PatchField(centred_boxes(dec, face_centring(c)), ghosts);
-    transfer.spread(pts, values, f);
-    for (int c = 0; c < 3; ++c)
-      GhostExchange(dec, face_centring(c), ghosts).fill(f[c]);
-    std::vector<std::array<double, 3>> out(pts.size());
-    transfer.interpolate(f, pts, out);
-    return out;
-  };
-  std::vector<std::array<double, 3>> out = felt(ib_.point_forces());
-  const std::vector<std::array<double, 3>> one(pts.size(), {1.0, 1.0, 1.0});
-  const std::vector<std::array<double, 3>> weight = felt(one);
-  for (std::size_t p = 0; p < out.size(); ++p)
-    for (int d = 0; d < 3; ++d)
-      out[p][d] /= weight[p][d];
-  return out;
+  return ib_.felt_forces();
 }
 
 ImmersedWalls::ShearStress ImmersedWalls::wall_shear_stress(int w) const {
@@ -285,17 +264,7 @@ ImmersedWalls::ShearStress ImmersedWalls::wall_shear_stress(int w) const {
 }
 
 double ImmersedWalls::max_slip() {
-  ns_.apply_boundaries();
-  const auto& pts = ib_.points();
-  std::vector<std::array<double, 3>> u(pts.size());
-  ib_.transfer().interpolate(ns_.state().u, pts, u);
-  double m = 0;
-  for (std::size_t p = 0; p < pts.size(); ++p)
-    for (int d = 0; d < 3; ++d)
-      m = std::max(m, std::abs(u[p][d] - ib_.velocities()[p][d]));
-  double all = 0;
-  MPI_Allreduce(&m, &all, 1, MPI_DOUBLE, MPI_MAX, ns_.decomposition().comm());
-  return all;
+  return ib_.max_slip();
 }
 
 }  // namespace urosim::fluid
