@@ -136,12 +136,13 @@ bool SolidParticipant::advance(const std::vector<double>& x_end, const std::vect
     return finish_window();
   }
   if (iteration_ > 0) {
-    // The solid's answer to the fluid's force for X~: how far the estimate's positions still
-    // are from it, over the largest displacement from the start (a wall at rest: a thousandth
-    // of a cell).
+    // The solid's answer to the fluid's force for X~: how far the estimate (X, V dt) still is
+    // from it, over the largest displacement from the start (a wall at rest: a thousandth of a
+    // cell).
     double r = 0, moved = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      r = std::max(r, std::abs(y[i] - estimate_[i]));
+      // V dt too: with one substep X_n+1 does not depend on the fluid's end force, V does.
+      r = std::max({r, std::abs(y[i] - estimate_[i]), std::abs(y[n + i] - estimate_[n + i])});
       moved = std::max(moved, std::abs(y[i] - x_ref_[i]));
     }
     const auto& h = ownership_->spacing();
