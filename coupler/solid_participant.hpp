@@ -4,11 +4,12 @@
 /// coupler the IB points' positions at t_n+1:
 /// - explicit: they go to the fluid with their velocity then (Eq 2.50's desired velocity; the
 ///   window's mean velocity instead, with the force interpolated over the window, made the
-///   added mass's two-step mode grow 3.5x a step on the coupled tube), the fluid's force at
+///   added mass's two-step mode grow 2-3.5x a step on the small tube), the fluid's force at
 ///   t_n+1 comes back and loads the next window, held or extrapolated;
 /// - implicit: the solid's positions and velocities G(X~) for the fluid's last estimate X~ are
-///   relaxed together (IQN-ILS or Aitken) into the next estimate, until |G(X~) - X~| falls below
-///   the tolerance times the window's largest displacement from the start (or a cap); until then
+///   relaxed together (IQN-ILS or Aitken) into the next estimate, until max |G(X~) - X~| over X
+///   and V dt falls below the tolerance times the largest displacement since t_0 (or a cap);
+///   until then
 ///   advance() returns false and the solid restores its state at t_n and runs the window again
 ///   under the force interpolated between F_n and the fluid's latest.
 #include <optional>
