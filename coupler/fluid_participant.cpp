@@ -6,9 +6,7 @@ namespace urosim::coupler {
 
 void FluidParticipant::initialize(const Ownership& ownership, double wall_offset) {
   send_ownership(partner_, ownership);
-  int rank = 0;
-  MPI_Comm_rank(partner_.local(), &rank);
-  MPI_Bcast(&wall_offset, 1, MPI_DOUBLE, rank == 0 ? MPI_ROOT : MPI_PROC_NULL, partner_.inter());
+  MPI_Bcast(&wall_offset, 1, MPI_DOUBLE, partner_.broadcast_root(), partner_.inter());
 }
 
 WindowAction FluidParticipant::receive(std::vector<RoutedPoint>& points) {
@@ -24,9 +22,7 @@ WindowAction FluidParticipant::receive(std::vector<RoutedPoint>& points) {
 void FluidParticipant::send_forces(const std::vector<std::array<double, 3>>& on_wall,
                                    const std::array<double, 3>& spread) {
   double total[3] = {-spread[0], -spread[1], -spread[2]};  // on the wall
-  int rank = 0;
-  MPI_Comm_rank(partner_.local(), &rank);
-  MPI_Bcast(total, 3, MPI_DOUBLE, rank == 0 ? MPI_ROOT : MPI_PROC_NULL, partner_.inter());
+  MPI_Bcast(total, 3, MPI_DOUBLE, partner_.broadcast_root(), partner_.inter());
   router_.send_forces(on_wall);
 }
 

@@ -73,6 +73,12 @@ Partner::Partner(Role role, const std::string& scene_hash, MPI_Comm world) : rol
                ": both must run the same scene file with the same --set overrides");
 }
 
+int Partner::broadcast_root() const {
+  int rank = 0;
+  MPI_Comm_rank(local_.comm, &rank);
+  return rank == 0 ? MPI_ROOT : MPI_PROC_NULL;
+}
+
 int Partner::partner_size() const {
   int n = 0;
   MPI_Comm_remote_size(inter_.comm, &n);

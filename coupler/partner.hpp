@@ -22,6 +22,9 @@ class Partner {
   MPI_Comm local() const { return local_.comm; }  ///< this program's ranks
   MPI_Comm inter() const { return inter_.comm; }  ///< to the partner's ranks
   int partner_size() const;
+  /// The root argument of a broadcast from this program's leader over inter(): MPI_ROOT on the
+  /// leader, MPI_PROC_NULL on the other ranks of its program.
+  int broadcast_root() const;
   Role role() const { return role_; }
 
  private:

@@ -11,12 +11,6 @@ namespace {
 
 constexpr double kAtRestFloor = 1e-3;  // of the fluid's smallest cell: the scale of a still wall
 
-int leader_root(MPI_Comm local) {
-  int rank = 0;
-  MPI_Comm_rank(local, &rank);
-  return rank == 0 ? MPI_ROOT : MPI_PROC_NULL;
-}
-
 double max_all(double v, MPI_Comm comm) {
   double out = 0;
   MPI_Allreduce(&v, &out, 1, MPI_DOUBLE, MPI_MAX, comm);
@@ -64,7 +58,7 @@ void SolidParticipant::initialize(std::vector<long> ids, std::vector<double> are
 
 void SolidParticipant::send(WindowAction action, const std::vector<double>& y) {
   int word = static_cast<int>(action);
-  MPI_Bcast(&word, 1, MPI_INT, leader_root(partner_.local()), partner_.inter());
+  MPI_Bcast(&word, 1, MPI_INT, partner_.broadcast_root(), partner_.inter());
   if (action == WindowAction::kFinish) return;
   ++stats_.iterations;
   const double dt = clock_.fluid_dt();
@@ -151,7 +145,6 @@ bool SolidParticipant::advance(const std::vector<double>& x_end, const std::vect
         max_all(r, partner_.local()) / std::max(max_all(moved, partner_.local()), floor);
     if (residual < options_.tolerance || iteration_ >= options_.max_iterations) {
       if (residual >= options_.tolerance) ++stats_.capped;
-      stats_.last_residual = residual;
       stats_.max_residual = std::max(stats_.max_residual, residual);
       // The fluid's last step (for X~) stands: the next message says so.
       return finish_window();

@@ -31,8 +31,7 @@ struct WindowStats {
   long iterations = 0;         ///< fluid steps taken, over all windows
   int max_iterations = 0;      ///< in one window
   long capped = 0;             ///< implicit windows that stopped at max_iterations
-  double last_residual = 0;    ///< implicit: |G(X~) - X~| over the scale when the window ended
-  double max_residual = 0;     ///< implicit: the largest of those
+  double max_residual = 0;     ///< implicit: the largest |G(X~) - X~| / scale a window ended at
   double spread_mismatch = 0;  ///< max over windows of |sum F - total the fluid spread| / |.|
 };
 

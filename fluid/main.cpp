@@ -211,11 +211,6 @@ struct SavedState {
   }
 };
 
-/// A scene with a solid: block is one side of the coupled run, launched with its partner.
-bool coupled_scene(const CommandLine& args) {
-  return Scene::load(args.scene, args.overrides).root().optional_child("solid").has_value();
-}
-
 int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out,
         const coupler::Partner* partner) {
   const double t_start = wall_now();
@@ -664,9 +659,11 @@ int main(int argc, char** argv) {
     // partner's handshake), so none waits on another.
     args = parse_command_line("fluid", argc, argv);
     out = out_dir(args, nullptr);
-    if (coupled_scene(args)) {
+    // A scene with a solid: block is one side of the coupled run, launched with its partner.
+    if (const Scene scene = Scene::load(args.scene, args.overrides);
+        scene.root().optional_child("solid")) {
       coupler::watch_partner(coupler::Role::kFluid);
-      partner.emplace(coupler::Role::kFluid, Scene::load(args.scene, args.overrides).hash());
+      partner.emplace(coupler::Role::kFluid, scene.hash());
     }
     MPI_Comm_dup(partner ? partner->local() : MPI_COMM_WORLD, &comm);
     MPI_Comm_dup(comm, &errors);

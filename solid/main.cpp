@@ -59,11 +59,6 @@ void write_fields(TetFieldWriter& writer, const SolidSolver& solver) {
                 {"shear_modulus", 1, f.shear_modulus}});
 }
 
-/// A scene with a fluid: block is one side of the coupled run, launched with its partner.
-bool coupled_scene(const Args& args) {
-  return Scene::load(args.scene, args.overrides).root().optional_child("fluid").has_value();
-}
-
 int run(const Args& args, Summary& summary, fs::path& out, const coupler::Partner* partner) {
   const double t_start = wall_now();
   // 1. The scene, with overrides, checked key by key.
@@ -369,11 +364,13 @@ int main(int argc, char** argv) {
   try {
     args = parse_command_line("solid", argc, argv);
     out = out_dir(args, nullptr);
-    if (coupled_scene(args)) {
+    // A scene with a fluid: block is one side of the coupled run, launched with its partner.
+    if (const Scene scene = Scene::load(args.scene, args.overrides);
+        scene.root().optional_child("fluid")) {
       MPI_Init(&argc, &argv);
       mpi = true;
       coupler::watch_partner(coupler::Role::kSolid);
-      partner.emplace(coupler::Role::kSolid, Scene::load(args.scene, args.overrides).hash());
+      partner.emplace(coupler::Role::kSolid, scene.hash());
     }
     status = run(args, summary, out, partner ? &*partner : nullptr);
     summary.set_ok();

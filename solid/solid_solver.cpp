@@ -49,10 +49,7 @@ void SolidSolver::set_velocities(std::span<const double> v) {
 
 void SolidSolver::step(double load_factor) {
   const std::size_t n = f_.size();
-  {
-    ScopedTimer timer(timers_, "internal_forces");
-    model_.internal_forces(state_.x, state_.v, f_int_, stats_);
-  }
+  internal_forces(stats_, "internal_forces");
   clamped_total_ += stats_.clamped;
   if (track_) estimate_frequency();
   if (stats_.min_J_element >= 0) {
@@ -62,17 +59,7 @@ void SolidSolver::step(double load_factor) {
                        ") at t = ", state_.time, " s, step ", state_.step,
                        "; the load is too large for the mesh or the time step too long"));
   }
-  std::fill(state_.f_ext.begin(), state_.f_ext.end(), 0.0);
-  for (auto* e : force_effects_) {
-    ScopedTimer timer(timers_, e->label());
-    e->add_forces(state_, state_.time, load_factor, state_.f_ext);
-  }
-  for (std::size_t i = 0; i < n; ++i)
-    f_[i] = f_int_[i] + state_.f_ext[i];
-  for (const auto* e : constraint_effects_) {
-    ScopedTimer timer(timers_, e->label());
-    e->constrain(f_);
-  }
+  total_forces(load_factor, state_.f_ext);
 
   // Central difference with mass-proportional damping c (Eq 2.47 with M a + c M v = f):
   // v(t + dt/2) = ((1 - c dt/2) v(t - dt/2) + dt f / m) / (1 + c dt/2).
@@ -116,17 +103,31 @@ void SolidSolver::step(double load_factor) {
   ++state_.step;
 }
 
+void SolidSolver::internal_forces(ElementStats& stats, const char* label) {
+  ScopedTimer timer(timers_, label);
+  model_.internal_forces(state_.x, state_.v, f_int_, stats);
+}
+
+void SolidSolver::total_forces(double load_factor, std::span<double> f_ext) {
+  std::fill(f_ext.begin(), f_ext.end(), 0.0);
+  for (auto* e : force_effects_) {
+    ScopedTimer timer(timers_, e->label());
+    e->add_forces(state_, state_.time, load_factor, f_ext);
+  }
+  for (std::size_t i = 0; i < f_.size(); ++i)
+    f_[i] = f_int_[i] + f_ext[i];
+  for (const auto* e : constraint_effects_) {
+    ScopedTimer timer(timers_, e->label());
+    e->constrain(f_);
+  }
+}
+
 std::vector<double> SolidSolver::velocity_now(double load_factor) {
   const std::size_t n = f_.size();
   ElementStats stats;
-  model_.internal_forces(state_.x, state_.v, f_int_, stats);
-  std::vector<double> f_ext(n, 0.0), v(n, 0.0);
-  for (auto* e : force_effects_)
-    e->add_forces(state_, state_.time, load_factor, f_ext);
-  for (std::size_t i = 0; i < n; ++i)
-    f_[i] = f_int_[i] + f_ext[i];
-  for (const auto* e : constraint_effects_)
-    e->constrain(f_);
+  internal_forces(stats, "velocity_now");  // not a step: kept out of the per-step cost
+  std::vector<double> f_ext(n), v(n, 0.0);
+  total_forces(load_factor, f_ext);
   const double c = state_.mass_damping;
   const auto mass = model_.mass();
   for (std::size_t i = 0; i < n; ++i)

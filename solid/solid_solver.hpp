@@ -73,6 +73,11 @@ class SolidSolver {
   Timers timers_;
   long clamped_total_ = 0;
   void estimate_frequency();
+  // f_int_ at the current state (timed under `label`); then the loads at the current
+  // time into f_ext and their constrained sum with f_int_ into f_: what a step and
+  // velocity_now() both need.
+  void internal_forces(ElementStats& stats, const char* label);
+  void total_forces(double load_factor, std::span<double> f_ext);
   bool track_ = false;
   double last_dt_ = 0;  // the step that produced the current positions
   std::vector<double> f_int_prev_;
