@@ -4,9 +4,13 @@
 
 namespace urosim::coupler {
 
-void FluidParticipant::initialize(const Ownership& ownership, double wall_offset) {
+LumenOutline FluidParticipant::connect(const WallRequest& request) {
+  send_request(partner_, request);
+  return receive_outline(partner_);
+}
+
+void FluidParticipant::initialize(const Ownership& ownership) {
   send_ownership(partner_, ownership);
-  MPI_Bcast(&wall_offset, 1, MPI_DOUBLE, partner_.broadcast_root(), partner_.inter());
 }
 
 WindowAction FluidParticipant::receive(std::vector<RoutedPoint>& points) {

@@ -6,6 +6,7 @@
 #include <array>
 #include <vector>
 
+#include "coupler/lumen_outline.hpp"
 #include "coupler/point_router.hpp"
 #include "coupler/window_action.hpp"
 
@@ -14,10 +15,11 @@ namespace urosim::coupler {
 class FluidParticipant {
  public:
   explicit FluidParticipant(const Partner& partner) : partner_(partner), router_(partner) {}
-  /// Collective: the fluid's ownership to the solid, and how far into the wall the fluid wants
-  /// its points (cm: the forcing's retraction, which puts the kernel's effective wall on the
-  /// solid's surface).
-  void initialize(const Ownership& ownership, double wall_offset);
+  /// Collective, before the fluid lays out its grid: tells the solid the spacing and the offset
+  /// into the wall it wants the points at; the solid's lumen at t_0 comes back.
+  LumenOutline connect(const WallRequest& request);
+  /// Collective: the fluid's ownership (its ranks' boxes) to the solid.
+  void initialize(const Ownership& ownership);
   /// Collective: the solid's word and, unless kFinish, this rank's points (ascending by id).
   WindowAction receive(std::vector<RoutedPoint>& points);
   /// Collective: each received point's force on the wall (dyn), in receive()'s order. `spread`:

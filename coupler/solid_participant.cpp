@@ -37,17 +37,17 @@ SolidParticipant::SolidParticipant(const Partner& partner, const CouplingOptions
                "takes the solid on one rank (launched on ", ranks, "); use solid.threads");
 }
 
-const Ownership& SolidParticipant::connect() {
-  ownership_ = receive_ownership(partner_);
-  MPI_Bcast(&wall_offset_, 1, MPI_DOUBLE, 0, partner_.inter());
-  return *ownership_;
+WallRequest SolidParticipant::connect() {
+  return receive_request(partner_);
 }
 
 void SolidParticipant::initialize(std::vector<long> ids, std::vector<double> areas,
-                                  const std::vector<double>& x) {
+                                  const std::vector<double>& x, LumenOutline outline) {
   UROSIM_CHECK(x.size() == 3 * ids.size() && areas.size() == ids.size(), "coupler: ", ids.size(),
                " point ids, ", areas.size(), " areas and ", x.size(), " coordinates");
-  UROSIM_CHECK(ownership_, "coupler: initialize() before connect()");
+  outline.points = x;
+  send_outline(partner_, outline);
+  ownership_ = receive_ownership(partner_);
   ids_ = std::move(ids);
   areas_ = std::move(areas);
   x_ref_ = x;

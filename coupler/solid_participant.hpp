@@ -19,6 +19,7 @@
 #include "coupler/coupling_clock.hpp"
 #include "coupler/coupling_options.hpp"
 #include "coupler/force_history.hpp"
+#include "coupler/lumen_outline.hpp"
 #include "coupler/point_router.hpp"
 #include "coupler/quasi_newton.hpp"
 #include "coupler/window_action.hpp"
@@ -39,12 +40,14 @@ class SolidParticipant {
  public:
   SolidParticipant(const Partner& partner, const CouplingOptions& options,
                    const CouplingClock& clock);
-  /// Collective: the fluid's ownership (its grid and ranks), which sizes the IB points, and the
-  /// offset into the wall it wants them at (wall_offset()).
-  const Ownership& connect();
-  double wall_offset() const { return wall_offset_; }  ///< cm
-  /// The points at t_0, at rest: `ids` and `areas` are kept; `x` is 3 per point (cm).
-  void initialize(std::vector<long> ids, std::vector<double> areas, const std::vector<double>& x);
+  /// Collective: the fluid's spacing, which sizes the IB points, and the offset into the wall it
+  /// wants them at.
+  WallRequest connect();
+  /// Collective: the points at t_0, at rest, to the fluid with the lumen's node grid (`outline`,
+  /// its points set here from x), then the fluid's ownership back. `ids` and `areas` are kept;
+  /// `x` is 3 per point (cm).
+  void initialize(std::vector<long> ids, std::vector<double> areas, const std::vector<double>& x,
+                  LumenOutline outline);
   /// The window's force on the wall at the points (3 per point, dyn): FluidLoad samples it.
   const ForceHistory& history() const { return history_; }
   /// The window under way (0 first).
@@ -68,8 +71,7 @@ class SolidParticipant {
   const Partner& partner_;
   CouplingOptions options_;
   CouplingClock clock_;
-  std::optional<Ownership> ownership_;  // from connect()
-  double wall_offset_ = 0;
+  std::optional<Ownership> ownership_;  // from initialize()
   PointRouter router_;
   ForceHistory history_;
   std::optional<AitkenRelaxation> aitken_;  // the scene's acceleration, one of the two

@@ -7,6 +7,7 @@
 #include "common/error.hpp"
 #include "fluid/effects/registry.hpp"
 #include "fluid/ib_verification.hpp"
+#include "fluid/solid_lumen.hpp"
 #include "fluid/verification.hpp"
 #include "fluid/wall_blocks.hpp"
 
@@ -165,7 +166,8 @@ void read_immersed_boundary(const Node& fluid, FluidSetup& s, const std::filesys
 
 }  // namespace
 
-FluidSetup read_fluid_setup(const Node& root, int ranks, const std::filesystem::path& base_dir) {
+FluidSetup read_fluid_setup(const Node& root, int ranks, const std::filesystem::path& base_dir,
+                            const SolidWallQuery& solid_wall) {
   FluidSetup s;
   const Node fluid = root.child("fluid");
   // Ranks: a count or a process grid [px, py, pz] (0 entries free).
@@ -249,6 +251,14 @@ FluidSetup read_fluid_setup(const Node& root, int ranks, const std::filesystem::
       lumens.push_back([shape = w.shape()](const std::array<double, 3>& x) {
         return geometry::in_lumen(shape, x);
       });
+  const double h_min = std::min({s.grid.h(0), s.grid.h(1), s.grid.h(2)});
+  if (s.coupled && solid_wall) {
+    s.solid_lumen = solid_wall({{s.grid.h(0), s.grid.h(1), s.grid.h(2)}, s.retraction * h_min});
+    // An end ring on a face, or tilted against it by a few degrees, lies within two cells of it.
+    const double reach = 2 * std::max({s.grid.h(0), s.grid.h(1), s.grid.h(2)});
+    for (int ring : {0, s.solid_lumen->rings - 1})
+      lumens.push_back(lumen_opening(*s.solid_lumen, ring, reach));
+  }
   resolve_lumen_regions(boundaries, s.grid, lumens);
   s.boundaries = std::make_unique<BoundaryConditions>(s.grid, std::move(boundaries));
   if (s.blocks && s.blocks->around_walls) {

@@ -3,6 +3,7 @@
 /// boundaries, the pressure solver, the time step and the outputs. Every key checked.
 #include <array>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "common/scene.hpp"
+#include "coupler/lumen_outline.hpp"
 #include "fluid/boundary_conditions.hpp"
 #include "fluid/effects/wall.hpp"
 #include "fluid/immersed_boundary.hpp"
@@ -67,6 +69,8 @@ struct FluidSetup {
   /// The scene has a solid: block: the fluid is one side of the coupled run, its wall the
   /// solid's lumen.
   bool coupled = false;
+  /// Coupled: the solid's lumen at t_0 (its end rings open on the faces' `region: lumen`).
+  std::optional<coupler::LumenOutline> solid_lumen;
   double retraction = 0;    ///< the points' move into the wall, a share of the smallest h
   std::vector<Wall> walls;  ///< fluid.effects: rigid_wall, prescribed_wall
 
@@ -87,10 +91,15 @@ struct FluidSetup {
   std::vector<std::string> verifications;  ///< diagnostics the scene names
 };
 
+/// Asks the coupled run's solid for its lumen, once the grid and the forcing are read.
+using SolidWallQuery = std::function<coupler::LumenOutline(const coupler::WallRequest&)>;
+
 /// @param ranks  the size of the fluid's communicator (fluid.ranks must agree with it)
 /// @throws InputError naming the key for anything out of range or unknown.
 /// @param base_dir  the scene's folder, where its relative files are read from
-FluidSetup read_fluid_setup(const Node& root, int ranks,
-                            const std::filesystem::path& base_dir = {});
+/// @param solid_wall  coupled: the partner's lumen (empty: a coupled scene read for its keys
+///   alone, whose `region: lumen` then finds no lumen)
+FluidSetup read_fluid_setup(const Node& root, int ranks, const std::filesystem::path& base_dir = {},
+                            const SolidWallQuery& solid_wall = {});
 
 }  // namespace urosim::fluid

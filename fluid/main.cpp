@@ -229,7 +229,14 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out,
   std::optional<coupler::CouplingOptions> coupling;
   if (partner) coupling = coupler::read_coupling(root);
   root.has("coupling");
-  FluidSetup s = read_fluid_setup(root, size, scene.file().parent_path());
+  // Coupled: the solid's lumen arrives once the grid is read; its ends open on the faces.
+  std::unique_ptr<coupler::FluidParticipant> participant;
+  if (partner) participant = std::make_unique<coupler::FluidParticipant>(*partner);
+  FluidSetup s = read_fluid_setup(root, size, scene.file().parent_path(),
+                                  participant ? SolidWallQuery([&](const coupler::WallRequest& r) {
+                                    return participant->connect(r);
+                                  })
+                                              : SolidWallQuery());
   UROSIM_CHECK(!partner || s.dt, "time.fluid_dt: a coupled run takes a fixed step (a whole ",
                "number of solid steps); give a value, not auto");
   UROSIM_CHECK(!partner || (s.max_steps == 0 && !s.steady), "time: a coupled run ends at ",
@@ -265,12 +272,9 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out,
   std::unique_ptr<ImmersedWalls> walls;
   if (s.ib && !partner) walls = std::make_unique<ImmersedWalls>(ns, *s.ib, std::move(s.walls));
   // Coupled: the solid's lumen is the wall; the solid learns which rank owns which cells.
-  std::unique_ptr<coupler::FluidParticipant> participant;
   std::unique_ptr<CoupledWall> coupled;
   if (partner) {
-    participant = std::make_unique<coupler::FluidParticipant>(*partner);
-    participant->initialize(ownership(s.grid, dec),
-                            s.retraction * std::min({s.grid.h(0), s.grid.h(1), s.grid.h(2)}));
+    participant->initialize(ownership(s.grid, dec));
     coupled = std::make_unique<CoupledWall>(ns, *s.ib, *participant,
                                             coupling->scheme == coupler::Scheme::kImplicit);
   }

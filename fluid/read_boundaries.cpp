@@ -165,10 +165,10 @@ void resolve_lumen_regions(
         e.region.lumen = on_face;
         break;
       }
-      UROSIM_CHECK(e.region.lumen, e.region.path, ": no rigid wall's lumen meets the face ",
-                   kFaces[f],
+      UROSIM_CHECK(e.region.lumen, e.region.path, ": no lumen meets the face ", kFaces[f],
                    " at a cell centre; accepted: a lumen that opens on it (a rigid_wall tube, duct "
-                   "or ureter reaching the face)");
+                   "or ureter reaching the face, or a coupled solid's lumen whose end ring lies "
+                   "within two cells of it)");
     }
 }
 

@@ -160,16 +160,18 @@ int run(const Args& args, Summary& summary, fs::path& out, const coupler::Partne
   FluidLoad* fluid_load = nullptr;
   if (partner) {
     participant.emplace(*partner, *coupling, *clock);
-    const auto& h = participant->connect().spacing();
+    const coupler::WallRequest request = participant->connect();
+    const auto& h = request.spacing;
     points =
         lumen_ib_points(model.mesh(), setup.ib_points_h.value_or(std::min({h[0], h[1], h[2]})));
     const LumenGrid grid = lumen_grid(model.mesh());
     lumen_nodes = grid.node;
-    lumen.emplace(points, lumen_nodes, grid.columns, model.mesh().x, participant->wall_offset());
+    lumen.emplace(points, lumen_nodes, grid.columns, model.mesh().x, request.wall_offset);
     auto load = std::make_unique<FluidLoad>(points, lumen_nodes, participant->history());
     fluid_load = load.get();
     effects.push_back(std::move(load));
-    participant->initialize(points.id, points.area, lumen->positions(model.mesh().x));
+    participant->initialize(points.id, points.area, lumen->positions(model.mesh().x),
+                            {grid.rings, grid.columns, grid.x, {}});
     summary.set("resolution", "ib_points", points.size());
     log_info("solid: coupled, ", points.size(), " IB points, ", clock->substeps(), " substeps of ",
              dt, " s a fluid step of ", clock->fluid_dt(), " s");
