@@ -10,6 +10,7 @@ namespace urosim::coupler {
 namespace {
 
 constexpr double kAtRestFloor = 1e-3;  // of the fluid's smallest cell: the scale of a still wall
+constexpr double kDiverged = 1.0;      // a capped window's residual beyond which the run stops
 
 double max_all(double v, MPI_Comm comm) {
   double out = 0;
@@ -144,6 +145,15 @@ bool SolidParticipant::advance(const std::vector<double>& x_end, const std::vect
     const double residual =
         max_all(r, partner_.local()) / std::max(max_all(moved, partner_.local()), floor);
     if (residual < options_.tolerance || iteration_ >= options_.max_iterations) {
+      // Off by more than the wall has moved: taking it would go on from a state that is no
+      // answer (the coupled ureter's windows grew 0.05, 0.5, 3.2 at the cap before it blew up).
+      if (residual >= kDiverged)
+        throw RunError(cat("coupling: the window to t = ", (stats_.windows + 1) * clock_.fluid_dt(),
+                           " s ended at the cap of ", options_.max_iterations,
+                           " iterations off by ", residual,
+                           " of the wall's motion since t_0 (tolerance ", options_.tolerance,
+                           "): the implicit iterations diverged; raise coupling.max_iterations or ",
+                           "lower coupling.relaxation or time.fluid_dt"));
       if (residual >= options_.tolerance) ++stats_.capped;
       stats_.max_residual = std::max(stats_.max_residual, residual);
       // The fluid's last step (for X~) stands: the next message says so.

@@ -4,8 +4,10 @@
 #  - an implicit run: status ok, conservation every substep and window below 1e-10 (test 2),
 #    6 substeps a window give 6 solid steps each (test 3), the same inputs again give
 #    bit-identical series on both sides (test 4);
+#  - the lumen's openings as `region: lumen` (the solid's end rings, fluid/solid_lumen.hpp) give
+#    the discs' series bit for bit (the 16-gon holds the same face cells);
 #  - a wall a tenth of the fluid's density: the explicit scheme's failure is reported as such,
-#    the implicit scheme runs (test 4);
+#    the implicit scheme runs (test 4), and capped at one iteration it is reported as diverged;
 #  - fluid on 1, 2 and 4 ranks, the solid on 1 and 2 threads: the same results (test 5);
 #  - SIGKILL of either side: the other exits non-zero within 10 s naming its partner (test 6),
 #    and run's summary says failed.
@@ -64,7 +66,20 @@ if cmp -s "$work/a/series.csv" "$work/b/series.csv" &&
    cmp -s "$work/a/solid_series.csv" "$work/b/solid_series.csv"; then
   ok "repeated run bit-identical (fluid and solid series)"; else fail "repeated run differs"; fi
 
-# 3. A light wall: explicit fails and says why; implicit runs.
+# The openings from the solid's end rings: the same face cells as the discs.
+sed -e 's#region: {disc: {centre: \[0, 0, 0\], radius: 0.1 cm}}#region: lumen#' \
+    -e 's#region: {disc: {centre: \[0, 0, 0.4 cm\], radius: 0.1 cm}}#region: lumen#' \
+    "$scene" >"$work/lumen.yaml"
+if [[ $(grep -c "region: lumen" "$work/lumen.yaml") == 2 ]] &&
+   timeout 300 "$root/run" "$work/lumen.yaml" --out "$work/lumen" --set coupling.substeps=6 \
+     >"$work/lumen.log" 2>&1 &&
+   cmp -s "$work/lumen/series.csv" "$work/a/series.csv" &&
+   cmp -s "$work/lumen/solid_series.csv" "$work/a/solid_series.csv"; then
+  ok "region: lumen from the solid's end rings: the discs' series bit for bit"
+else fail "region: lumen"; tail -5 "$work/lumen.log"; fi
+
+# 3. A light wall: explicit fails and says why; implicit runs; capped at one iteration, the
+# implicit iterations are reported as diverged (not taken).
 light=(--set solid.material.density=0.1g/cm3 --set time.end=2ms)
 timeout 300 "$root/run" "$scene" --out "$work/light_explicit" "${light[@]}" \
   --set "coupling={scheme: explicit, substeps: auto}" >"$work/le.log" 2>&1
@@ -76,6 +91,13 @@ else fail "light wall, explicit: exit $rc"; tail -5 "$work/le.log"; fi
 timeout 300 "$root/run" "$scene" --out "$work/light_implicit" --set solid.material.density=0.1g/cm3 \
   >"$work/li.log" 2>&1 && [[ $(value "$work/light_implicit/summary.yaml" status) == ok ]] &&
   ok "light wall, implicit: runs" || { fail "light wall, implicit"; tail -5 "$work/li.log"; }
+timeout 300 "$root/run" "$scene" --out "$work/light_capped" "${light[@]}" \
+  --set coupling.max_iterations=1 >"$work/lc.log" 2>&1
+rc=$?
+if [[ $rc -ne 0 && $rc -ne 124 ]] && grep -q "implicit iterations diverged" "$work/lc.log" &&
+   [[ $(value "$work/light_capped/summary.yaml" status) == failed ]]; then
+  ok "light wall, implicit capped at 1 iteration: fails (exit $rc), reported as diverged"
+else fail "light wall, implicit capped: exit $rc"; tail -5 "$work/lc.log"; fi
 
 # 4. Ranks (test 5): fluid 1, 2, 4 with the solid on 1 and 2 threads give the same results to
 # 1e-6 relative. The explicit scheme on a wall 20x the fluid's density (stable, and no
