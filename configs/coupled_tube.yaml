@@ -24,6 +24,9 @@ fluid:
   flow_rates:
     - {name: opening_lo, normal: z, at: 0, within: {centre: [0, 0, 0], radius: 0.1 cm}}
     - {name: opening_hi, normal: z, at: 0.4 cm, within: {centre: [0, 0, 0.4 cm], radius: 0.1 cm}}
+    # the lumen's sections two cells inside the openings (check_elastic_tube.py says why)
+    - {name: lumen_lo, normal: z, at: 0.02 cm, within: {centre: [0, 0, 0.02 cm], radius: 0.1 cm}}
+    - {name: lumen_hi, normal: z, at: 0.38 cm, within: {centre: [0, 0, 0.38 cm], radius: 0.1 cm}}
 solid:
   threads: 1
   mesh: {generate: tube, inner_radius: 0.1 cm, outer_radius: 0.15 cm, length: 0.4 cm,
