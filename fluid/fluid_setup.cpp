@@ -164,6 +164,40 @@ void read_immersed_boundary(const Node& fluid, FluidSetup& s, const std::filesys
   s.ib = o;
 }
 
+// The fluid confirms it holds every point of the solid's at t_0 (the router would find out at
+// the first exchange, in the middle of the run).
+void check_holds(const FluidSetup& s, const coupler::LumenOutline& lumen) {
+  const Grid& g = s.grid;
+  std::vector<char> active;
+  std::array<int, 3> count{};
+  if (s.blocks) {
+    for (int d = 0; d < 3; ++d)
+      count[d] = (g.cells[d] + s.blocks->size[d] - 1) / s.blocks->size[d];
+    active.assign(static_cast<std::size_t>(count[0]) * count[1] * count[2], 0);
+    for (const auto& b : s.blocks->active)
+      active[(static_cast<std::size_t>(b[2]) * count[1] + b[1]) * count[0] + b[0]] = 1;
+  }
+  for (std::size_t p = 0; 3 * p < lumen.points.size(); ++p) {
+    const double* x = &lumen.points[3 * p];
+    std::array<int, 3> c{};
+    for (int d = 0; d < 3; ++d) {
+      UROSIM_CHECK(g.periodic[d] || (x[d] >= g.lower[d] && x[d] <= g.upper[d]), "fluid.grid: the ",
+                   "solid's IB point ", p, " at (", x[0], ", ", x[1], ", ", x[2],
+                   ") cm lies outside ", "the box (", "xyz"[d], " from ", g.lower[d], " to ",
+                   g.upper[d], " cm); the box must hold the solid's lumen");
+      c[d] =
+          std::clamp(static_cast<int>(std::floor((x[d] - g.lower[d]) / g.h(d))), 0, g.cells[d] - 1);
+    }
+    if (!s.blocks) continue;
+    const std::array<int, 3> b{c[0] / s.blocks->size[0], c[1] / s.blocks->size[1],
+                               c[2] / s.blocks->size[2]};
+    UROSIM_CHECK(active[(static_cast<std::size_t>(b[2]) * count[1] + b[1]) * count[0] + b[0]],
+                 "fluid.grid.blocks: the solid's IB point ", p, " at (", x[0], ", ", x[1], ", ",
+                 x[2], ") cm lies in the removed block [", b[0], ", ", b[1], ", ", b[2],
+                 "]; keep it (around_walls: true keeps every block the lumen's kernels reach)");
+  }
+}
+
 }  // namespace
 
 FluidSetup read_fluid_setup(const Node& root, int ranks, const std::filesystem::path& base_dir,
@@ -262,10 +296,15 @@ FluidSetup read_fluid_setup(const Node& root, int ranks, const std::filesystem::
   resolve_lumen_regions(boundaries, s.grid, lumens);
   s.boundaries = std::make_unique<BoundaryConditions>(s.grid, std::move(boundaries));
   if (s.blocks && s.blocks->around_walls) {
-    UROSIM_CHECK(s.ib, grid.path_of("blocks"), ": around_walls needs a wall under fluid.effects");
-    s.blocks->active = blocks_around_walls(s.grid, s.blocks->size, s.walls,
-                                           delta_ghosts(s.ib->kernel) + 1, s.blocks->margin);
+    UROSIM_CHECK(s.ib, grid.path_of("blocks"),
+                 ": around_walls needs a wall under fluid.effects or a coupled solid");
+    const int support = delta_ghosts(s.ib->kernel) + 1;
+    s.blocks->active =
+        s.solid_lumen
+            ? blocks_around_lumen(s.grid, s.blocks->size, *s.solid_lumen, support, s.blocks->margin)
+            : blocks_around_walls(s.grid, s.blocks->size, s.walls, support, s.blocks->margin);
   }
+  if (s.solid_lumen) check_holds(s, *s.solid_lumen);
   if (auto init = fluid.optional_child("initial")) {
     if (init->has("velocity")) {
       s.initial.kind = InitialCondition::Kind::kUniform;

@@ -5,10 +5,14 @@
 /// apart: the kernel's box, not a ball), or when one of its cell centres lies in a lumen. A
 /// moving wall counts at its reference surface, its largest radius, and its lumen at that
 /// radius: the surface only moves inward from there (wall.hpp), so every later position's
-/// kernels and lumen are inside what is kept.
+/// kernels and lumen are inside what is kept. A coupled solid's wall counts at its points at
+/// t_0 and its lumen between its rings (coupler/lumen_outline.hpp); where it may dilate
+/// beyond them, `margin` says how far.
 #include <array>
+#include <functional>
 #include <vector>
 
+#include "coupler/lumen_outline.hpp"
 #include "fluid/effects/wall.hpp"
 #include "fluid/grid.hpp"
 
@@ -22,6 +26,13 @@ namespace urosim::fluid {
 std::vector<std::array<int, 3>> blocks_around_walls(const Grid& grid,
                                                     const std::array<int, 3>& size,
                                                     const std::vector<Wall>& walls,
+                                                    int support_cells, double margin);
+
+/// The same for a coupled solid's lumen: its points at t_0, and inside it, a cell centre inside
+/// a ring's polygon within a ring spacing of that ring's plane.
+std::vector<std::array<int, 3>> blocks_around_lumen(const Grid& grid,
+                                                    const std::array<int, 3>& size,
+                                                    const coupler::LumenOutline& lumen,
                                                     int support_cells, double margin);
 
 }  // namespace urosim::fluid

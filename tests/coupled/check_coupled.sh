@@ -6,6 +6,7 @@
 #    bit-identical series on both sides (test 4);
 #  - the lumen's openings as `region: lumen` (the solid's end rings, fluid/solid_lumen.hpp) give
 #    the discs' series bit for bit (the 16-gon holds the same face cells);
+#  - blocks around the solid's lumen (fewer cells, ok), and a box too small for it refused;
 #  - a wall a tenth of the fluid's density: the explicit scheme's failure is reported as such,
 #    the implicit scheme runs (test 4), and capped at one iteration it is reported as diverged;
 #  - fluid on 1, 2 and 4 ranks, the solid on 1 and 2 threads: the same results (test 5);
@@ -77,6 +78,21 @@ if [[ $(grep -c "region: lumen" "$work/lumen.yaml") == 2 ]] &&
    cmp -s "$work/lumen/solid_series.csv" "$work/a/solid_series.csv"; then
   ok "region: lumen from the solid's end rings: the discs' series bit for bit"
 else fail "region: lumen"; tail -5 "$work/lumen.log"; fi
+
+# The reduced domain from the solid's lumen: the blocks its points' kernels reach, fewer cells;
+# a box that cannot hold the lumen is refused at start-up, naming the point.
+timeout 300 "$root/run" "$scene" --out "$work/blocks" --set time.end=0.2ms \
+  --set "fluid.grid.blocks={size: [2, 2, 2], around_walls: true}" >"$work/blocks.log" 2>&1
+if [[ $(value "$work/blocks/summary.yaml" status) == ok &&
+      $(value "$work/blocks/summary.yaml" resolution.fluid_cells) -lt 8000 ]]; then
+  ok "blocks around the solid's lumen: $(value "$work/blocks/summary.yaml" resolution.fluid_cells) of 8000 cells"
+else fail "blocks around the solid's lumen"; tail -5 "$work/blocks.log"; fi
+timeout 60 "$root/run" "$work/lumen.yaml" --out "$work/narrow" --set "fluid.grid.upper=[0.05cm,0.2cm,0.4cm]" \
+  >"$work/narrow.log" 2>&1
+rc=$?
+if [[ $rc -ne 0 && $rc -ne 124 ]] && grep -q "fluid.grid: the solid's IB point .* lies outside the box" "$work/narrow.log"; then
+  ok "a box that cannot hold the lumen: refused at start-up (exit $rc)"
+else fail "narrow box: exit $rc"; tail -3 "$work/narrow.log"; fi
 
 # 3. A light wall: explicit fails and says why; implicit runs; capped at one iteration, the
 # implicit iterations are reported as diverged (not taken).
