@@ -31,8 +31,8 @@ std::array<double, 3> at(const std::vector<double>& x, int node) {
   return {x[i], x[i + 1], x[i + 2]};
 }
 
-// The parent quad's normal from its diagonals (corners (r, j), (r + 1, j), (r + 1, j + 1),
-// (r, j + 1)), unnormalised.
+}  // namespace
+
 std::array<double, 3> quad_normal(const geometry::IbPointSet& points,
                                   const std::vector<int>& lumen_nodes, long p,
                                   const std::vector<double>& x) {
@@ -43,8 +43,6 @@ std::array<double, 3> quad_normal(const geometry::IbPointSet& points,
   const std::array<double, 3> b{c[3][0] - c[1][0], c[3][1] - c[1][1], c[3][2] - c[1][2]};
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
-
-}  // namespace
 
 LumenPoints::LumenPoints(const geometry::IbPointSet& points, std::vector<int> lumen_nodes,
                          int columns, const std::vector<double>& x_ref, double offset)

@@ -5,6 +5,7 @@
 /// (SolidState is the whole state, substeps included) until the coupler accepts it. Conservation
 /// is checked as it goes: at each substep the lumen nodes carry the points' total force, and
 /// over each window the kicks deliver the stated history's impulse.
+#include <array>
 #include <functional>
 #include <vector>
 
@@ -22,6 +23,12 @@ namespace urosim::solid {
 std::vector<double> point_positions(const geometry::IbPointSet& points,
                                     const std::vector<int>& lumen_nodes,
                                     const std::vector<double>& x);
+
+/// Point p's parent quad's normal from its diagonals (corners (r, j), (r + 1, j), (r + 1, j + 1),
+/// (r, j + 1)) in nodal positions x, unnormalised; its sign is the grid's, not the wall's.
+std::array<double, 3> quad_normal(const geometry::IbPointSet& points,
+                                  const std::vector<int>& lumen_nodes, long p,
+                                  const std::vector<double>& x);
 
 /// The lumen's IB points as the fluid holds them: interpolated from the lumen nodes, then moved
 /// `offset` along the wall's normal into the wall (the fluid's retraction: the kernel's effective

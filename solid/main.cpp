@@ -33,6 +33,7 @@
 #include "solid/time_step_control.hpp"
 #include "solid/ureter_diagnostics.hpp"
 #include "solid/wall_diagnostics.hpp"
+#include "solid/wall_shear_stress.hpp"
 
 namespace fs = std::filesystem;
 using namespace urosim;
@@ -157,6 +158,7 @@ int run(const Args& args, Summary& summary, fs::path& out, const coupler::Partne
   geometry::IbPointSet points;
   std::vector<int> lumen_nodes;
   std::optional<LumenPoints> lumen;
+  std::optional<WallShearStress> shear;  // coupled: from the fluid's forces at the points
   FluidLoad* fluid_load = nullptr;
   if (partner) {
     participant.emplace(*partner, *coupling, *clock);
@@ -172,6 +174,13 @@ int run(const Args& args, Summary& summary, fs::path& out, const coupler::Partne
     effects.push_back(std::move(load));
     participant->initialize(points.id, points.area, lumen->positions(model.mesh().x),
                             {grid.rings, grid.columns, grid.x, {}});
+    std::vector<double> arc;
+    std::vector<std::array<double, 3>> tangent;
+    for (const auto& r : model.mesh().rings) {
+      arc.push_back(r.arc_length);
+      tangent.push_back(r.tangent);
+    }
+    shear.emplace(points, lumen_nodes, grid.columns, std::move(arc), std::move(tangent));
     summary.set("resolution", "ib_points", points.size());
     log_info("solid: coupled, ", points.size(), " IB points, ", clock->substeps(), " substeps of ",
              dt, " s a fluid step of ", clock->fluid_dt(), " s");
@@ -201,6 +210,7 @@ int run(const Args& args, Summary& summary, fs::path& out, const coupler::Partne
   };
   UreterDiagnostics ureter(model.mesh(), std::move(ureter_output));
   ureter.open(out);
+  if (shear) shear->open(out);
   std::vector<std::string> columns({"time_s", "kinetic_energy", "external_work", "damping_work",
                                     "residual_ratio", "outer_radial_displacement_mid",
                                     "max_equivalent_strain", "shear_modulus_at_max_strain",
@@ -222,6 +232,7 @@ int run(const Args& args, Summary& summary, fs::path& out, const coupler::Partne
       const auto k = std::max_element(e.eps_eq.begin(), e.eps_eq.end()) - e.eps_eq.begin();
       // The ring history of a relaxation is fictitious: its rings are sampled at the end only.
       if (!setup.quasi_static) ureter.sample(t, s.state().x, find_contact(s), e.von_mises);
+      if (shear) shear->sample(t, s.state().x, participant->last_force());
       std::vector<double> row({t, b.kinetic_energy, s.state().external_work, s.state().damping_work,
                                b.external > 0 ? b.residual / b.external : b.residual,
                                outer_radial_displacement_mid(model.mesh(), s.state().x).mean,
@@ -328,6 +339,7 @@ int run(const Args& args, Summary& summary, fs::path& out, const coupler::Partne
   }
   report_energy(energy_balance(solver), summary);
   ureter.finish(out, summary);
+  if (shear) shear->finish(out, summary);
   for (const auto& [key, value] : wall_results(solver))
     summary.result(key, value);
   std::map<std::string, double> effect_results;

@@ -7,6 +7,7 @@
 #  - the lumen's openings as `region: lumen` (the solid's end rings, fluid/solid_lumen.hpp) give
 #    the discs' series bit for bit (the 16-gon holds the same face cells);
 #  - blocks around the solid's lumen (fewer cells, ok), and a box too small for it refused;
+#  - the wall shear stress of Poiseuille flow through the tube;
 #  - a wall a tenth of the fluid's density: the explicit scheme's failure is reported as such,
 #    the implicit scheme runs (test 4), and capped at one iteration it is reported as diverged;
 #  - fluid on 1, 2 and 4 ranks, the solid on 1 and 2 threads: the same results (test 5);
@@ -93,6 +94,18 @@ rc=$?
 if [[ $rc -ne 0 && $rc -ne 124 ]] && grep -q "fluid.grid: the solid's IB point .* lies outside the box" "$work/narrow.log"; then
   ok "a box that cannot hold the lumen: refused at start-up (exit $rc)"
 else fail "narrow box: exit $rc"; tail -3 "$work/narrow.log"; fi
+
+# The wall shear stress from the fluid's forces at the points (solid/wall_shear_stress): 10 Ba
+# across a stiff small tube (500 kPa, so it fills at once), steady Poiseuille by 1.2 ms; the
+# middle half's axial shear against r dP / (2 L) = 1.25 dyn/cm2 within 15%, the rigid IB pipe's
+# bound (tests/integration/ib_verification_test: the kernel's first-order error at 5 cells).
+timeout 300 "$root/run" "$scene" --out "$work/wss" --set fluid.boundaries.z_hi.0.pressure=0Ba \
+  --set solid.material.young=500kPa --set time.end=1.2ms >"$work/wss.log" 2>&1
+tau=$(value "$work/wss/summary.yaml" results.wall_shear_stress_middle_axial 2>/dev/null || echo 0)
+if [[ -f $work/wss/wall_shear_stress.csv ]] &&
+   "$py" -c "import sys; sys.exit(0 if abs(float(sys.argv[1]) / 1.25 - 1) < 0.15 else 1)" "$tau"; then
+  ok "wall shear stress, Poiseuille: $tau dyn/cm2 against 1.25 (bound 15%)"
+else fail "wall shear stress: $tau against 1.25"; tail -3 "$work/wss.log"; fi
 
 # 3. A light wall: explicit fails and says why; implicit runs; capped at one iteration, the
 # implicit iterations are reported as diverged (not taken).
