@@ -1,8 +1,9 @@
 #pragma once
-/// The fluid's side of the coupled run (preCICE-style: initialize, then per exchange receive the
-/// points and what to do with them, step, send the forces). The solid decides each exchange
-/// (window_action.hpp): kStep, the last step stands and the next window's is due; kRepeat, the
-/// implicit scheme wants the window again from its start; kFinish, the run is over.
+/// The fluid's side of the coupled run (preCICE-style: connect for the solid's lumen, initialize,
+/// then per exchange receive the points and what to do with them, step, send the forces). The solid
+/// decides each exchange (window_action.hpp): kStep, the last step stands and the next window's is
+/// due; kRepeat, the implicit scheme wants the window again from its start; kFinish, the run is
+/// over.
 #include <array>
 #include <vector>
 
