@@ -1,5 +1,5 @@
 # A lumen region on a face no wall's lumen reaches names the entry.
-# expect: fluid.boundaries.z_lo.0.region: no rigid wall's lumen meets the face z_lo at a cell centre
+# expect: fluid.boundaries.z_lo.0.region: no lumen meets the face z_lo at a cell centre
 time: {end: 1 s, fluid_dt: auto}
 fluid:
   density: 1 g/cm3
