@@ -439,10 +439,17 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out,
     double dt = 0;
     if (s.dt) {
       dt = *s.dt;
+      // Coupled explicitly, a wall whose added mass outweighs it drives the speed up window
+      // by window until this limit stops it (the ureter segment: 3.7, 20.5, 38.9 cm/s).
+      const bool explicit_coupling = coupling && coupling->scheme == coupler::Scheme::kExplicit;
       if (dt > lim.convective)
-        throw RunError(cat("time.fluid_dt: ", dt, " s exceeds the convective limit ",
-                           lim.convective, " s (Courant 1) at step ", ns.state().step,
-                           ", t = ", ns.state().time, " s; lower fluid_dt or use auto"));
+        throw RunError(cat(
+            "time.fluid_dt: ", dt, " s exceeds the convective limit ", lim.convective,
+            " s (Courant 1) at step ", ns.state().step, ", t = ", ns.state().time, " s; ",
+            explicit_coupling ? "under coupling.scheme: explicit a speed that grows window by "
+                                "window is the added-mass instability (the fluid the wall moves "
+                                "outweighs it): use coupling.scheme: implicit"
+                              : "lower fluid_dt or use auto"));
     } else {
       dt = s.safety * std::min(lim.smallest(), wall_limit);
       const double prev = ns.state().dt_prev;
