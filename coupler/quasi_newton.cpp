@@ -54,9 +54,23 @@ double QuasiNewton::relax(std::vector<double>& x, const std::vector<double>& g) 
   }
   if (!last_r_.empty()) {
     std::vector<double> dr(n), dg(n);
+    double moved = 0;
     for (std::size_t i = 0; i < n; ++i) {
       dr[i] = r(static_cast<Eigen::Index>(i)) - last_r_[i];
       dg[i] = g[i] - last_g_[i];
+      moved = std::max({moved, std::abs(dr[i]), std::abs(dg[i])});
+    }
+    if (moved == 0) {
+      // The pair seen last time, again: the model, which proposed it, has nothing new to learn
+      // and would propose it once more, to the cap (the coupled ureter under its contraction,
+      // the fluid's forcing stalled). Start the model afresh from a relaxed step.
+      for (Window& w : windows_) {
+        w.dr.clear();
+        w.dg.clear();
+      }
+      for (std::size_t i = 0; i < n; ++i)
+        x[i] += initial_ * (g[i] - x[i]);
+      return largest;
     }
     windows_.front().dr.push_front(std::move(dr));
     windows_.front().dg.push_front(std::move(dg));

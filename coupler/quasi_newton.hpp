@@ -10,7 +10,8 @@
 /// of the last `reuse` windows can stay in the model (none by default: on the coupled tube the
 /// old windows' columns, carrying the fluid's solver noise of about 1e-3, made later windows
 /// stall); columns the QR finds nearly dependent on newer ones are dropped. The first step of a
-/// window without columns relaxes by the constant factor.
+/// window without columns relaxes by the constant factor, and so does a step after the pair
+/// seen last (a G that answered the same input alike), with the model started afresh.
 #include <deque>
 #include <vector>
 

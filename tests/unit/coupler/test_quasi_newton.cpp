@@ -64,5 +64,26 @@ TEST(QuasiNewton, RepeatedInputsRepeatBitForBit) {
   EXPECT_EQ(runs[0], runs[1]);
 }
 
+// A G that answers one input twice alike (a stalled fluid) gives the model a zero secant; it
+// must not propose the same input again (it did, to the cap), but start afresh from a relaxed
+// step.
+TEST(QuasiNewton, APairSeenTwiceIsNotProposedAgain) {
+  const std::vector<double> l{-20.0, -5.0, -1.2, 0.3};
+  QuasiNewton q(0.5, 0);
+  std::vector<double> x(4, 0.0);
+  q.relax(x, g_of(x, l, 1.0));
+  q.relax(x, g_of(x, l, 1.0));
+  const std::vector<double> x2 = x, g2 = g_of(x, l, 1.0);
+  std::vector<double> proposed = x2;
+  q.relax(proposed, g2);  // the model's next input from (x2, g2)
+  std::vector<double> again = x2;
+  q.relax(again, g2);  // (x2, g2) once more
+  ASSERT_EQ(q.columns(), 0);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    EXPECT_NE(again[i], proposed[i]);
+    EXPECT_DOUBLE_EQ(again[i], x2[i] + 0.5 * (g2[i] - x2[i]));
+  }
+}
+
 }  // namespace
 }  // namespace urosim::coupler
