@@ -62,7 +62,6 @@ class SolidParticipant {
   /// The force at the points at the last window's end (3 per point, dyn on the wall).
   const std::vector<double>& last_force() const { return f_end_; }
   const WindowStats& stats() const { return stats_; }
-  const Ownership& fluid_ownership() const { return *ownership_; }
 
  private:
   void send(WindowAction action, const std::vector<double>& y);  // y: X, then V dt
