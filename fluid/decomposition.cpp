@@ -14,6 +14,38 @@ int wrap(int i, int n) {
 
 }  // namespace
 
+// MPI_Dims_create balances the counts and ignores the cells, the wrong aim on a long box: Domain
+// 4's 64 x 448 x 680 cells on 2 ranks are cut across x, 448 x 680 cells on the cut, instead of
+// across z, 64 x 448. Ties go to the later direction: z-planes are contiguous (x runs fastest), and
+// a patch keeps its long x-lines (the 64^3 cavity on 2 ranks: 0.0494 s a step cut across x, 0.0459
+// across z).
+std::array<int, 3> process_grid(int nranks, const std::array<int, 3>& cells,
+                                const std::array<bool, 3>& periodic,
+                                const std::array<int, 3>& given, int min_cells) {
+  std::array<int, 3> best{};
+  double best_halo = 0;
+  for (int a = 1; a <= nranks; ++a)
+    for (int b = 1; a * b <= nranks; ++b) {
+      if (nranks % (a * b) != 0) continue;
+      const std::array<int, 3> d{a, b, nranks / (a * b)};
+      bool fits = true;
+      for (int e = 0; e < 3; ++e)
+        fits = fits && (given[e] == 0 || given[e] == d[e]) && cells[e] / d[e] >= min_cells;
+      if (!fits) continue;
+      double halo = 0;  // the cut planes' cells
+      for (int e = 0; e < 3; ++e) {
+        const int cuts = periodic[e] && d[e] > 1 ? d[e] : d[e] - 1;
+        halo += static_cast<double>(cuts) * cells[(e + 1) % 3] * cells[(e + 2) % 3];
+      }
+      // The first of equal halos has the most ranks along z (the order of the loops).
+      if (best[0] == 0 || halo < best_halo) {
+        best = d;
+        best_halo = halo;
+      }
+    }
+  return best;
+}
+
 Decomposition::Decomposition(MPI_Comm comm, std::array<int, 3> cells, std::array<bool, 3> periodic,
                              std::array<int, 3> dims, int min_cells)
     : cells_(cells), periodic_(periodic) {
@@ -29,7 +61,11 @@ Decomposition::Decomposition(MPI_Comm comm, std::array<int, 3> cells, std::array
   }
   UROSIM_CHECK(nranks % given == 0, "fluid.ranks: a process grid of ", dims[0], " x ", dims[1],
                " x ", dims[2], " does not divide the ", nranks, " ranks");
-  MPI_Dims_create(nranks, 3, dims.data());
+  const std::array<int, 3> least = process_grid(nranks, cells, periodic, dims, min_cells);
+  if (least[0] > 0)
+    dims = least;
+  else
+    MPI_Dims_create(nranks, 3, dims.data());  // none fits: the check below names the direction
   dims_ = dims;
   for (int d = 0; d < 3; ++d)
     UROSIM_CHECK(cells[d] / dims[d] >= min_cells, "fluid.grid.cells: ", cells[d],

@@ -20,6 +20,13 @@
 
 namespace urosim::fluid {
 
+/// The process grid of `nranks` whose cuts cross the fewest cells (the halo the ranks exchange)
+/// among those that keep the nonzero entries of `given` and leave every rank `min_cells` a
+/// direction; ties go to more ranks along z. All zero when none fits.
+std::array<int, 3> process_grid(int nranks, const std::array<int, 3>& cells,
+                                const std::array<bool, 3>& periodic,
+                                const std::array<int, 3>& given, int min_cells);
+
 class Decomposition {
  public:
   /// The whole box. `dims`: the process grid, 0 entries free; every rank's patch needs

@@ -18,6 +18,28 @@ constexpr int kEntries = 7;
 constexpr int kOffsets[kEntries][3] = {{0, 0, 0}, {-1, 0, 0}, {1, 0, 0}, {0, -1, 0},
                                        {0, 1, 0}, {0, 0, -1}, {0, 0, 1}};
 
+// f on every value of the vector's grid boxes (not its ghosts), in storage order.
+template <class F>
+void for_each_value(hypre_StructVector* v, F&& f) {
+  hypre_BoxArray* boxes = hypre_StructGridBoxes(hypre_StructVectorGrid(v));
+  hypre_BoxArray* space = hypre_StructVectorDataSpace(v);
+  for (HYPRE_Int q = 0; q < hypre_BoxArraySize(boxes); ++q) {
+    const hypre_Box* box = hypre_BoxArrayBox(boxes, q);
+    const hypre_Box* data = hypre_BoxArrayBox(space, q);
+    const HYPRE_Int* lo = hypre_BoxIMin(box);
+    const HYPRE_Int* hi = hypre_BoxIMax(box);
+    const HYPRE_Int* dlo = hypre_BoxIMin(data);
+    const long nx = hypre_BoxSizeX(data), ny = hypre_BoxSizeY(data);
+    double* values = hypre_StructVectorBoxData(v, q);
+    for (HYPRE_Int k = lo[2]; k <= hi[2]; ++k)
+      for (HYPRE_Int j = lo[1]; j <= hi[1]; ++j) {
+        double* row = values + (lo[0] - dlo[0]) + nx * ((j - dlo[1]) + ny * (k - dlo[2]));
+        for (HYPRE_Int i = 0; i <= hi[0] - lo[0]; ++i)
+          f(row[i]);
+      }
+  }
+}
+
 // The box's extents as hypre wants them: inclusive upper corner.
 void extents(const Box& b, std::array<HYPRE_Int, 3>& lo, std::array<HYPRE_Int, 3>& hi) {
   for (int d = 0; d < 3; ++d) {
@@ -101,12 +123,10 @@ StructPcgSolver::StructPcgSolver(const Decomposition& dec, const std::vector<Box
       // correction, which CG cannot control; with unequal spacings PFMG-CG then stops early
       // (16^3 all-Neumann, spacings 1 : 0.75 : 2: residual 1e-3 after 6 iterations, reported
       // as converged). Removing the output's mean keeps CG in the range.
-      HYPRE_StructVectorCreate(comm_, grid_, &ones_);
-      HYPRE_StructVectorInitialize(ones_);
-      HYPRE_StructVectorAssemble(ones_);
-      hypre_StructVectorSetConstantValues(reinterpret_cast<hypre_StructVector*>(ones_), 1.0);
-      rows_ = hypre_StructInnerProd(reinterpret_cast<hypre_StructVector*>(ones_),
-                                    reinterpret_cast<hypre_StructVector*>(ones_));
+      double mine = 0;
+      for (const Box& box : local)
+        mine += static_cast<double>(box.num_cells());
+      MPI_Allreduce(&mine, &rows_, 1, MPI_DOUBLE, MPI_SUM, comm_);
       HYPRE_StructPCGSetPrecond(pcg_, mean_free_vcycle, vcycle_setup,
                                 reinterpret_cast<HYPRE_StructSolver>(this));
     } else {
@@ -196,9 +216,14 @@ HYPRE_Int StructPcgSolver::mean_free_vcycle(HYPRE_StructSolver self, HYPRE_Struc
                                             HYPRE_StructVector r, HYPRE_StructVector z) {
   const auto* s = reinterpret_cast<const StructPcgSolver*>(self);
   const HYPRE_Int err = HYPRE_StructPFMGSolve(s->pfmg_, a, r, z);
-  auto* ones = reinterpret_cast<hypre_StructVector*>(s->ones_);
   auto* out = reinterpret_cast<hypre_StructVector*>(z);
-  hypre_StructAxpy(-hypre_StructInnerProd(ones, out) / s->rows_, ones, out);
+  // One pass for the sum and one for the shift; with a vector of ones (hypre's inner product
+  // and axpy) it read a second vector in each, and stored it (8 bytes a cell).
+  double mine = 0, sum = 0;
+  for_each_value(out, [&](double& v) { mine += v; });
+  MPI_Allreduce(&mine, &sum, 1, MPI_DOUBLE, MPI_SUM, s->comm_);
+  const double mean = sum / s->rows_;
+  for_each_value(out, [&](double& v) { v -= mean; });
   return err;
 }
 
@@ -208,7 +233,6 @@ HYPRE_Int StructPcgSolver::vcycle_setup(HYPRE_StructSolver self, HYPRE_StructMat
 }
 
 StructPcgSolver::~StructPcgSolver() {
-  if (ones_) HYPRE_StructVectorDestroy(ones_);
   if (pcg_) HYPRE_StructPCGDestroy(pcg_);
   if (pfmg_) HYPRE_StructPFMGDestroy(pfmg_);
   if (x_.handle) HYPRE_StructVectorDestroy(x_.handle);

@@ -39,8 +39,7 @@ class StructPcgSolver final : public LinearSolver {
   int max_iterations_ = 0;
   int cap_ = 0;  // the cap of the solve under way
   HYPRE_StructSolver pcg_ = nullptr, pfmg_ = nullptr;
-  HYPRE_StructVector ones_ = nullptr;  // the null space of a singular system
-  double rows_ = 0;
+  double rows_ = 0;  // a singular system's rows, all ranks': the mean of the V-cycle's output
 
   // The preconditioner of a singular system: one PFMG cycle, then the output's mean removed.
   // `self` is this solver (hypre hands the precond_data back untouched); the object is

@@ -23,6 +23,25 @@ bool same_box(const Box& a, const Box& b) {
   return a.lo == b.lo && a.hi == b.hi;
 }
 
+// The default process grid cuts where the halo is least, not where the counts balance: across z
+// for Domain 4's long box (MPI_Dims_create: across x, 7 times the cells on the cut), across z
+// for a cube (the tie), around a direction too thin to split, keeping the given entries.
+TEST(Decomposition, ProcessGridCutsTheLeastHalo) {
+  using D = std::array<int, 3>;
+  const std::array<bool, 3> kWalls{false, false, false};
+  EXPECT_EQ(process_grid(2, {64, 448, 680}, kWalls, {0, 0, 0}, 2), (D{1, 1, 2}));
+  EXPECT_EQ(process_grid(2, {64, 64, 64}, kWalls, {0, 0, 0}, 2), (D{1, 1, 2}));
+  EXPECT_EQ(process_grid(4, {64, 64, 64}, kWalls, {0, 0, 0}, 2), (D{1, 2, 2}));
+  EXPECT_EQ(process_grid(8, {64, 64, 64}, kWalls, {0, 0, 0}, 2), (D{2, 2, 2}));
+  EXPECT_EQ(process_grid(4, {64, 448, 680}, kWalls, {0, 0, 0}, 2), (D{1, 2, 2}));
+  EXPECT_EQ(process_grid(2, {64, 64, 3}, kWalls, {0, 0, 0}, 2), (D{1, 2, 1}));
+  EXPECT_EQ(process_grid(2, {64, 64, 64}, kWalls, {2, 0, 0}, 2), (D{2, 1, 1}));
+  EXPECT_EQ(process_grid(6, {6, 4, 2}, kWalls, {0, 0, 0}, 2), (D{3, 2, 1}));
+  // A periodic direction cut in two has two cuts, not one.
+  EXPECT_EQ(process_grid(2, {64, 64, 64}, {false, false, true}, {0, 0, 0}, 2), (D{1, 2, 1}));
+  EXPECT_EQ(process_grid(4, {3, 3, 3}, kWalls, {0, 0, 0}, 2), (D{0, 0, 0}));  // none fits
+}
+
 // The patches tile the grid: one per rank, patch r owned by rank r, every cell in exactly one
 // patch, parts along a direction differing by at most one cell, and across each face of a patch
 // (wrapped across a periodic face) the patch of the process grid's next rank, adjacent there and
