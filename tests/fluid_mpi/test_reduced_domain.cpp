@@ -536,5 +536,60 @@ TEST(ReducedDomain, LShapeSatisfiesTheDiscreteEquations) {
   }
 }
 
+// A tube of small blocks winding through the box, all-Neumann (singular) or with Dirichlet ends:
+// PFMG-CG converges with red-black relaxation and agrees with BoomerAMG-CG. Coarsened to
+// hypre's own depth (past the blocks' size), red-black broke CG down on two of these, and on
+// 8^3 blocks, singular, CG stopped at once "converged", the solution off by its whole size.
+TEST(ReducedDomain, RedBlackOnSmallBlocks) {
+  for (const int bs : {2, 4, 8})
+    for (const bool dirichlet : {false, true}) {
+      SCOPED_TRACE(::testing::Message()
+                   << bs << "^3 blocks, " << (dirichlet ? "Dirichlet" : "singular"));
+      // 4 x 8 x 16 blocks, the tube's 78 of them.
+      const std::array<int, 3> cells{4 * bs, 8 * bs, 16 * bs};
+      Blocks tube;
+      for (int k = 0; k < 16; ++k)
+        for (int j = 0; j < 8; ++j)
+          for (int i = 0; i < 4; ++i) {
+            const double centre = 4 + 2.5 * std::sin((k + 0.5) / 5);
+            if ((i - 1.5) * (i - 1.5) + (j + 0.5 - centre) * (j + 0.5 - centre) < 1.5625)
+              tube.push_back({i, j, k});
+          }
+      const Decomposition dec(MPI_COMM_WORLD, cells, {false, false, false}, {bs, bs, bs}, tube);
+      StencilProblem problem;
+      problem.extent = {{0, 0, 0}, cells};
+      problem.spacing = {0.01, 0.01, 0.02};
+      problem.ghost = [dirichlet](int f, int, int, int) {
+        return dirichlet && f / 2 == 2 ? GhostRule::kDirichlet : GhostRule::kNeumann;
+      };
+      problem.exists = [&dec](int i, int j, int k) { return dec.active(i, j, k); };
+      PatchField b(dec.patches(), 1);
+      assign(b, [bs](int i, int j, int k) {
+        return std::sin((0.8 * i + 1.6 * j) / bs) + 0.08 * k / bs;
+      });
+      std::vector<std::vector<double>> solutions;
+      for (SolverMethod method : methods()) {
+        auto solver = make_linear_solver(method, dec, dec.patches(), problem,
+                                         {.tolerance = 1e-10, .max_iterations = 300});
+        EXPECT_EQ(solver->singular(), !dirichlet);
+        PatchField x(dec.patches(), 1), rhs = b;
+        const SolveResult r = solver->solve(rhs, x);
+        EXPECT_GT(r.iterations, 0) << name(method);
+        EXPECT_LT(r.iterations, 300) << name(method);
+        EXPECT_LT(r.relative_residual, 1e-10) << name(method);
+        solutions.push_back(gather(x, cells));
+      }
+      if (solutions.size() < 2) continue;
+      double diff = 0, size = 0;
+      for (std::size_t c = 0; c < solutions[0].size(); ++c) {
+        diff = std::max(diff, std::abs(solutions[0][c] - solutions[1][c]));
+        size = std::max(size, std::abs(solutions[1][c]));
+      }
+      EXPECT_GT(size, 1e-3);
+      // Both at 1e-10 relative; the solutions' gap is the condition number's share of it.
+      EXPECT_LT(diff, 1e-6 * size);
+    }
+}
+
 }  // namespace
 }  // namespace urosim::fluid
