@@ -306,13 +306,8 @@ SolveResult StructPcgSolver::run_pcg() {
   HYPRE_StructPCGGetNumIterations(pcg_, &it);
   r.iterations = it;
   HYPRE_StructPCGGetFinalRelativeResidualNorm(pcg_, &r.relative_residual);
-  broke_down_ = HYPRE_CheckError(HYPRE_GetError(), HYPRE_ERROR_CONV) != 0;
+  flagged_ = HYPRE_CheckError(HYPRE_GetError(), HYPRE_ERROR_CONV) != 0;
   return r;
-}
-
-bool StructPcgSolver::broke_down(const SolveResult& r) const {
-  return broke_down_ && r.iterations < cap_ &&
-         !(r.relative_residual > 0 && r.relative_residual < 1);
 }
 
 SolveResult StructPcgSolver::solve(PatchField& b, PatchField& x) {
@@ -324,7 +319,7 @@ SolveResult StructPcgSolver::solve(PatchField& b, PatchField& x) {
   load(b_, b);
   load(x_, x);
   SolveResult r = run_pcg();
-  if (!diagonal_ && relax_ == kRedBlack && broke_down(r)) {
+  if (!diagonal_ && relax_ == kRedBlack && broke_down(flagged_, r, cap_)) {
     // Not seen since the reduced domain's levels are capped: a net under the rule above. CG
     // goes on from where it stopped, with Jacobi for the rest of the run.
     int rank = 0;
@@ -336,7 +331,7 @@ SolveResult StructPcgSolver::solve(PatchField& b, PatchField& x) {
     make_pcg(options_, kJacobi);
     r = run_pcg();
   }
-  check_breakdown(broke_down_, r, cap_);
+  check_breakdown(flagged_, r, cap_);
 
   if (!x_.borrowed) {
     std::array<HYPRE_Int, 3> lo{}, hi{}, glo{}, ghi{};

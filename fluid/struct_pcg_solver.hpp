@@ -42,16 +42,14 @@ class StructPcgSolver final : public LinearSolver {
   static constexpr int kJacobi = 1, kRedBlack = 2;  // PFMG's relaxation types
   SolverOptions options_;
   int relax_ = kRedBlack;
-  int max_levels_ = 0;       // PFMG's depth; 0: hypre's
-  bool diagonal_ = false;    // diagonal scaling, no PFMG
-  bool broke_down_ = false;  // hypre flagged the last solve
-  double rows_ = 0;  // a singular system's rows, all ranks': the mean of the V-cycle's output
+  int max_levels_ = 0;     // PFMG's depth; 0: hypre's
+  bool diagonal_ = false;  // diagonal scaling, no PFMG
+  bool flagged_ = false;   // hypre flagged the last solve as not converged
+  double rows_ = 0;        // a singular system's rows, all ranks': the mean of the V-cycle's output
 
   void make_pcg(const SolverOptions& options, int relax);
   void destroy_pcg();
   SolveResult run_pcg();
-  // Stopped short of the cap, flagged, with no residual to show for it.
-  bool broke_down(const SolveResult& r) const;
 
   // The preconditioner of a singular system: one PFMG cycle, then the output's mean removed.
   // `self` is this solver (hypre hands the precond_data back untouched); the object is

@@ -63,3 +63,9 @@ add_test(NAME coupled_elastic_tube
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/coupled/run_elastic_tube.sh ${PROJECT_SOURCE_DIR}
                  ${PROJECT_BINARY_DIR})
 set_tests_properties(coupled_elastic_tube PROPERTIES LABELS long TIMEOUT 3600 PROCESSORS 2)
+# Test 7's first step: the coupled ureter segment stays stable and converged over its 10 ms under
+# contraction A (issue 6); about 2 min on 2 cores.
+add_test(NAME coupled_ureter_segment
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/coupled/run_ureter_segment.sh ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR})
+set_tests_properties(coupled_ureter_segment PROPERTIES LABELS long TIMEOUT 1800 PROCESSORS 2)

@@ -2,23 +2,22 @@
 # the first 3 cm of the default ureter (straight for 1.5 cm, then curving 0.04 cm by 3 cm), the
 # nonlinear wall, contraction A (Table 6.1's 1200 dyn, time window, 3.5 cm/s from 0.4 cm) and
 # 71 Ba between the lumen's openings (0.4 mmHg over the whole ureter, scaled to this segment's
-# 3 cm of 22.5), urine at 0.01 cm/s, implicit coupling. Not a test and not a scene of Table 6.1:
-# the reproduction of why the chapter 6 scenes are not built. It starts (region: lumen opens on
-# the solid's end rings, the fluid checks it holds every point), and the implicit iterations
-# diverge in the first window (stopped: "the implicit iterations diverged"). What was measured:
+# 3 cm of 22.5), urine at 0.01 cm/s, implicit coupling. Not a scene of Table 6.1: the first
+# 10 ms of one, run by ctest coupled_ureter_segment (label long). It starts (region: lumen
+# opens on the solid's end rings, the fluid checks it holds every point) and, with Aitken's
+# relaxation from 0.1, runs its 20 windows: 26 iterations a window on average, 3 at the cap of
+# 50 (the worst off by 0.06 of the wall's motion), the urine's top speed 30 cm/s at 7 ms,
+# 1.9 min on 2 cores. IQN-ILS, the default elsewhere, diverges here in the first window. Why:
+# - under the contraction the forcing's CG (chunks of 8, stopped when a chunk does not cut the
+#   residual by a third) can stop after its first chunk with the points' slip at 100% of the
+#   flow's speed, so the fluid's answer to the solid's estimate is not smooth in it: IQN-ILS's
+#   least squares over past pairs fits that noise (it repeated one estimate 45 times to the
+#   cap), Aitken's one factor does not;
 # - the forcing at the open inlet face cannot hold the wall's first rows of points: slip
 #   0.44 cm/s there against the wall's 0.003 cm/s at 1 ms (the same leak as the coupled tube's
 #   faces, README test 1);
-# - under the contraction the forcing's CG stops after its first chunk of 8 with the points'
-#   slip at 100% of the flow's speed (with the pressure difference 0 too), so the fluid's answer
-#   to the solid's estimate is not smooth, and IQN-ILS repeats one estimate to the cap;
-# - this scene: the first window at the cap of 50, off by 2.7 (the estimate's V dt 2.5x the
-#   wall's whole motion, falling 1% an iteration). With the contraction as a constant window
-#   from the clamped end (the front at 0 cm at t = 0) it went further: relaxation 0.5 (the
-#   default), 17 iterations in each of the first two windows, then three windows at the cap
-#   growing 0.05, 0.5, 3.2; relaxation 0.1, 10-16 iterations for 7 windows, then one at the cap
-#   (0.06) and 3-iteration windows in which the forcing, at 10-12% slip, no longer answered the
-#   wall; reuse 8 worse; Aitken 19-50 a window, five of twelve at the cap.
+# - the added mass, hundreds of times the wall's: relaxation 0.5 with IQN-ILS grew capped
+#   windows 0.05, 0.5, 3.2 (a constant contraction window from the clamped end).
 # The fluid box holds the lumen and two cells around it; its z_hi face lies 0.01 cm past the
 # tilted end ring (within two cells, so that ring opens on it), which pokes 0.006 cm either side
 # of its plane. The solid's step, 4 us, is 0.85 of its stable limit (the mesh's smallest
@@ -58,4 +57,4 @@ solid:
     - contraction: {name: A, model: time_window, force_per_node: 1200 dyn, window: 0.3 s,
                     speed: 3.5 cm/s, start: 0.4 cm}
     - contact: {modulus: 100 kPa, damping: 0.2}
-coupling: {scheme: implicit, substeps: auto, tolerance: 1e-3, relaxation: 0.1}
+coupling: {scheme: implicit, substeps: auto, tolerance: 1e-3, relaxation: 0.1, acceleration: aitken}
