@@ -45,7 +45,7 @@ class StructPcgSolver final : public LinearSolver {
   int max_levels_ = 0;     // PFMG's depth; 0: hypre's
   bool diagonal_ = false;  // diagonal scaling, no PFMG
   bool flagged_ = false;   // hypre flagged the last solve as not converged
-  double rows_ = 0;        // a singular system's rows, all ranks': the mean of the V-cycle's output
+  double rows_ = 0;        // a singular system's rows over all ranks: the V-cycle output's mean
 
   void make_pcg(const SolverOptions& options, int relax);
   void destroy_pcg();
