@@ -44,12 +44,8 @@ void remove_mean(std::vector<double>& v, MPI_Comm comm) {
     x -= mean;
 }
 
-bool broke_down(bool flagged, const SolveResult& r, int cap) {
-  return flagged && r.iterations < cap && !(r.relative_residual > 0 && r.relative_residual < 1);
-}
-
 void check_breakdown(bool flagged, const SolveResult& r, int cap) {
-  if (broke_down(flagged, r, cap))
+  if (flagged && r.iterations < cap && !(r.relative_residual > 0 && r.relative_residual < 1))
     throw RunError(cat("linear solve: hypre's CG broke down after ", r.iterations,
                        " iteration(s) without converging; accepted: another "
                        "fluid.pressure_solver.method (boomeramg_pcg, pfmg_pcg)"));

@@ -48,16 +48,17 @@ void WallShearStress::sample(double t, const std::vector<double>& x,
     const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
     const double* f = &force[3 * static_cast<std::size_t>(p)];
     const double fn = (f[0] * n[0] + f[1] * n[1] + f[2] * n[2]) / (len * len);
+    const auto g = static_cast<std::size_t>(points_.parent[static_cast<std::size_t>(p)] / columns_);
     double t2 = 0;
-    for (int d = 0; d < 3; ++d)
-      t2 += (f[d] - fn * n[d]) * (f[d] - fn * n[d]);
+    for (int d = 0; d < 3; ++d) {
+      const double shear = f[d] - fn * n[d];
+      t2 += shear * shear;
+      along[g] += shear * gap_tangent_[g][d];
+    }
     const double a = points_.area[static_cast<std::size_t>(p)];
     const double tau = std::sqrt(t2) / a;
-    const auto g = static_cast<std::size_t>(points_.parent[static_cast<std::size_t>(p)] / columns_);
     max_[g] = std::max(max_[g], tau);
     sum[g] += tau * a;
-    for (int d = 0; d < 3; ++d)
-      along[g] += (f[d] - fn * n[d]) * gap_tangent_[g][d];
     area[g] += a;
   }
   for (std::size_t g = 0; g < gap_at_.size(); ++g) {

@@ -32,13 +32,6 @@ class WallShearStress {
   /// One sample at t: nodal positions x (3 per node) and each point's force on the wall (3 per
   /// point, dyn).
   void sample(double t, const std::vector<double>& x, const std::vector<double>& force);
-  /// Per gap, the last sample's largest and mean shear stress (dyn/cm2), at arc_length().
-  const std::vector<double>& max() const { return max_; }
-  const std::vector<double>& mean() const { return mean_; }
-  /// Per gap, the mean of the shear's component along the centre line (dyn/cm2, signed: along
-  /// the line's direction): the part a straight lumen's steady flow has alone.
-  const std::vector<double>& axial() const { return axial_; }
-  const std::vector<double>& arc_length() const { return gap_at_; }
   /// results: max_wall_shear_stress (dyn/cm2) with _at_cm and _time_s, and the end state's
   /// mean over the gaps in the middle half of the lumen (wall_shear_stress_middle); the CSV
   /// renamed complete.
