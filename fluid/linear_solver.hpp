@@ -32,8 +32,7 @@ struct SolveResult {
 /// none), broke down (an indefinite preconditioner: PFMG's red-black sweeps coarsened past a
 /// reduced domain's blocks, after one iteration): its answer is not a solution. hypre also flags
 /// a solve that met its tolerance but not a stricter recheck; that one has a residual and is kept.
-bool broke_down(bool flagged, const SolveResult& r, int cap);
-/// @throws RunError naming the solver key where the solve broke_down().
+/// @throws RunError naming the solver key.
 void check_breakdown(bool flagged, const SolveResult& r, int cap);
 
 class LinearSolver {

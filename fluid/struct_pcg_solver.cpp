@@ -1,7 +1,6 @@
 #include "fluid/struct_pcg_solver.hpp"
 
 #include "common/error.hpp"
-#include "common/log.hpp"
 
 #include <algorithm>
 #include <array>
@@ -97,36 +96,59 @@ StructPcgSolver::StructPcgSolver(const Decomposition& dec, const std::vector<Box
   }
   HYPRE_StructMatrixAssemble(a_);
 
+  HYPRE_StructPCGCreate(comm_, &pcg_);
+  HYPRE_StructPCGSetTol(pcg_, options.tolerance);
+  HYPRE_StructPCGSetMaxIter(pcg_, options.max_iterations);
   max_iterations_ = cap_ = options.max_iterations;
-  diagonal_ = shifted_condition(problem) < kDiagonalEnough;
-  if (singular_ && !diagonal_) {
-    double mine = 0;
-    for (const Box& box : local)
-      mine += static_cast<double>(box.num_cells());
-    MPI_Allreduce(&mine, &rows_, 1, MPI_DOUBLE, MPI_SUM, comm_);
-  }
-  // Symmetric red-black Gauss-Seidel keeps CG's preconditioner symmetric, but not once
-  // coarsening leaves a periodic direction of odd length (down to 1 cell, its own neighbour):
-  // there the colouring breaks and CG stalls (tests: WallsAndAThinPeriodicDirection). Weighted
-  // Jacobi is symmetric on any grid, and costs hypre some 75 bytes a cell more (Domain 4).
-  const bool any_periodic = dec.periodic()[0] || dec.periodic()[1] || dec.periodic()[2];
-  if (dec.reduced()) {
-    // Coarsened past the smallest box, a reduced domain's blocks fold onto shared coarse cells
-    // and red-black's bottom grids degenerate (hypre #1535 sees it on a singular bottom grid):
-    // CG broke down, stalled at its cap, or stopped at once "converged" with the solution off
-    // by its whole size (ReducedDomain.RedBlackOnSmallBlocks; the ureter's 8^3 blocks). One
-    // level a halving of the smallest box's sides, no more (Domain 4 halved: 18 levels).
-    std::array<int, 3> mine{1 << 30, 1 << 30, 1 << 30}, least{};
-    for (const Box& box : local)
+  HYPRE_StructPCGSetTwoNorm(pcg_, 1);
+  if (shifted_condition(problem) < kDiagonalEnough) {
+    // A well-conditioned Helmholtz system: diagonal scaling, no hierarchy to build or cycle.
+    HYPRE_StructPCGSetPrecond(pcg_, HYPRE_StructDiagScale, HYPRE_StructDiagScaleSetup, nullptr);
+  } else {
+    HYPRE_StructPFMGCreate(comm_, &pfmg_);
+    HYPRE_StructPFMGSetMaxIter(pfmg_, 1);
+    HYPRE_StructPFMGSetTol(pfmg_, 0.0);
+    HYPRE_StructPFMGSetZeroGuess(pfmg_);
+    // Symmetric red-black Gauss-Seidel keeps CG's preconditioner symmetric, but not once
+    // coarsening leaves a periodic direction of odd length (down to 1 cell, its own neighbour):
+    // there the colouring breaks and CG stalls (tests: WallsAndAThinPeriodicDirection). Weighted
+    // Jacobi is symmetric on any grid, and costs hypre some 75 bytes a cell more (Domain 4).
+    const bool any_periodic = dec.periodic()[0] || dec.periodic()[1] || dec.periodic()[2];
+    HYPRE_StructPFMGSetRelaxType(pfmg_, any_periodic ? 1 : 2);
+    if (dec.reduced()) {
+      // Coarsened past the smallest box, a reduced domain's blocks fold onto shared coarse
+      // cells and red-black's bottom grids degenerate (hypre #1535 sees it on a singular bottom
+      // grid): CG broke down, stalled at its cap, or stopped at once "converged" with the
+      // solution off by its whole size (ReducedDomain.RedBlackOnSmallBlocks; the ureter's 8^3
+      // blocks). One level a halving of the smallest box's sides, no more (Domain 4 halved: 18).
+      std::array<int, 3> mine{1 << 30, 1 << 30, 1 << 30}, least{};
+      for (const Box& box : local)
+        for (int d = 0; d < 3; ++d)
+          mine[d] = std::min(mine[d], box.size(d));
+      MPI_Allreduce(mine.data(), least.data(), 3, MPI_INT, MPI_MIN, comm_);
+      int levels = 1;
       for (int d = 0; d < 3; ++d)
-        mine[d] = std::min(mine[d], box.size(d));
-    MPI_Allreduce(mine.data(), least.data(), 3, MPI_INT, MPI_MIN, comm_);
-    max_levels_ = 1;
-    for (int d = 0; d < 3; ++d)
-      for (int n = least[d]; n > 1; n /= 2)
-        ++max_levels_;
+        for (int n = least[d]; n > 1; n /= 2)
+          ++levels;
+      HYPRE_StructPFMGSetMaxLevels(pfmg_, levels);
+    }
+    HYPRE_StructPFMGSetNumPreRelax(pfmg_, options.relax_sweeps);
+    HYPRE_StructPFMGSetNumPostRelax(pfmg_, options.relax_sweeps);
+    if (singular_) {
+      // As for BoomerAMG: the V-cycle of a singular system returns some constant with its
+      // correction, which CG cannot control; with unequal spacings PFMG-CG then stops early
+      // (16^3 all-Neumann, spacings 1 : 0.75 : 2: residual 1e-3 after 6 iterations, reported
+      // as converged). Removing the output's mean keeps CG in the range.
+      double rows = 0;
+      for (const Box& box : local)
+        rows += static_cast<double>(box.num_cells());
+      MPI_Allreduce(&rows, &rows_, 1, MPI_DOUBLE, MPI_SUM, comm_);
+      HYPRE_StructPCGSetPrecond(pcg_, mean_free_vcycle, vcycle_setup,
+                                reinterpret_cast<HYPRE_StructSolver>(this));
+    } else {
+      HYPRE_StructPCGSetPrecond(pcg_, HYPRE_StructPFMGSolve, HYPRE_StructPFMGSetup, pfmg_);
+    }
   }
-  make_pcg(options, any_periodic ? kJacobi : kRedBlack);
   // b and x, and the set-up that needs them, wait for the first solve: they are made on the
   // fields it is given.
 }
@@ -226,47 +248,9 @@ HYPRE_Int StructPcgSolver::vcycle_setup(HYPRE_StructSolver self, HYPRE_StructMat
   return HYPRE_StructPFMGSetup(reinterpret_cast<const StructPcgSolver*>(self)->pfmg_, a, r, z);
 }
 
-void StructPcgSolver::make_pcg(const SolverOptions& options, int relax) {
-  options_ = options;
-  relax_ = relax;
-  HYPRE_StructPCGCreate(comm_, &pcg_);
-  HYPRE_StructPCGSetTol(pcg_, options.tolerance);
-  HYPRE_StructPCGSetMaxIter(pcg_, cap_);
-  HYPRE_StructPCGSetTwoNorm(pcg_, 1);
-  if (diagonal_) {
-    // A well-conditioned Helmholtz system: diagonal scaling, no hierarchy to build or cycle.
-    HYPRE_StructPCGSetPrecond(pcg_, HYPRE_StructDiagScale, HYPRE_StructDiagScaleSetup, nullptr);
-    return;
-  }
-  HYPRE_StructPFMGCreate(comm_, &pfmg_);
-  HYPRE_StructPFMGSetMaxIter(pfmg_, 1);
-  HYPRE_StructPFMGSetTol(pfmg_, 0.0);
-  HYPRE_StructPFMGSetZeroGuess(pfmg_);
-  HYPRE_StructPFMGSetRelaxType(pfmg_, relax);
-  if (max_levels_ > 0) HYPRE_StructPFMGSetMaxLevels(pfmg_, max_levels_);
-  HYPRE_StructPFMGSetNumPreRelax(pfmg_, options.relax_sweeps);
-  HYPRE_StructPFMGSetNumPostRelax(pfmg_, options.relax_sweeps);
-  if (singular_) {
-    // As for BoomerAMG: the V-cycle of a singular system returns some constant with its
-    // correction, which CG cannot control; with unequal spacings PFMG-CG then stops early
-    // (16^3 all-Neumann, spacings 1 : 0.75 : 2: residual 1e-3 after 6 iterations, reported
-    // as converged). Removing the output's mean keeps CG in the range.
-    HYPRE_StructPCGSetPrecond(pcg_, mean_free_vcycle, vcycle_setup,
-                              reinterpret_cast<HYPRE_StructSolver>(this));
-  } else {
-    HYPRE_StructPCGSetPrecond(pcg_, HYPRE_StructPFMGSolve, HYPRE_StructPFMGSetup, pfmg_);
-  }
-}
-
-void StructPcgSolver::destroy_pcg() {
+StructPcgSolver::~StructPcgSolver() {
   if (pcg_) HYPRE_StructPCGDestroy(pcg_);
   if (pfmg_) HYPRE_StructPFMGDestroy(pfmg_);
-  pcg_ = pfmg_ = nullptr;
-  set_up_ = false;
-}
-
-StructPcgSolver::~StructPcgSolver() {
-  destroy_pcg();
   if (x_.handle) HYPRE_StructVectorDestroy(x_.handle);
   if (b_.handle) HYPRE_StructVectorDestroy(b_.handle);
   if (a_) HYPRE_StructMatrixDestroy(a_);
@@ -294,7 +278,14 @@ void subtract(PatchField& f, const std::vector<Box>& boxes, double value) {
 
 }  // namespace
 
-SolveResult StructPcgSolver::run_pcg() {
+SolveResult StructPcgSolver::solve(PatchField& b, PatchField& x) {
+  if (singular_) subtract(b, local_, mean(b, local_, comm_));
+  if (!b_.handle) {
+    b_ = make_vector(b, false);
+    x_ = make_vector(x, true);
+  }
+  load(b_, b);
+  load(x_, x);
   if (!set_up_) {
     HYPRE_StructPCGSetup(pcg_, a_, b_.handle, x_.handle);
     set_up_ = true;
@@ -306,32 +297,7 @@ SolveResult StructPcgSolver::run_pcg() {
   HYPRE_StructPCGGetNumIterations(pcg_, &it);
   r.iterations = it;
   HYPRE_StructPCGGetFinalRelativeResidualNorm(pcg_, &r.relative_residual);
-  flagged_ = HYPRE_CheckError(HYPRE_GetError(), HYPRE_ERROR_CONV) != 0;
-  return r;
-}
-
-SolveResult StructPcgSolver::solve(PatchField& b, PatchField& x) {
-  if (singular_) subtract(b, local_, mean(b, local_, comm_));
-  if (!b_.handle) {
-    b_ = make_vector(b, false);
-    x_ = make_vector(x, true);
-  }
-  load(b_, b);
-  load(x_, x);
-  SolveResult r = run_pcg();
-  if (!diagonal_ && relax_ == kRedBlack && broke_down(flagged_, r, cap_)) {
-    // Not seen since the reduced domain's levels are capped: a net under the rule above. CG
-    // goes on from where it stopped, with Jacobi for the rest of the run.
-    int rank = 0;
-    MPI_Comm_rank(comm_, &rank);
-    if (rank == 0)
-      log_info("fluid: PFMG-CG broke down after ", r.iterations,
-               " iteration(s) with red-black relaxation; weighted Jacobi from here on");
-    destroy_pcg();
-    make_pcg(options_, kJacobi);
-    r = run_pcg();
-  }
-  check_breakdown(flagged_, r, cap_);
+  check_breakdown(HYPRE_CheckError(HYPRE_GetError(), HYPRE_ERROR_CONV) != 0, r, cap_);
 
   if (!x_.borrowed) {
     std::array<HYPRE_Int, 3> lo{}, hi{}, glo{}, ghi{};

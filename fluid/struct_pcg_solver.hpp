@@ -39,17 +39,7 @@ class StructPcgSolver final : public LinearSolver {
   int max_iterations_ = 0;
   int cap_ = 0;  // the cap of the solve under way
   HYPRE_StructSolver pcg_ = nullptr, pfmg_ = nullptr;
-  static constexpr int kJacobi = 1, kRedBlack = 2;  // PFMG's relaxation types
-  SolverOptions options_;
-  int relax_ = kRedBlack;
-  int max_levels_ = 0;     // PFMG's depth; 0: hypre's
-  bool diagonal_ = false;  // diagonal scaling, no PFMG
-  bool flagged_ = false;   // hypre flagged the last solve as not converged
-  double rows_ = 0;        // a singular system's rows over all ranks: the V-cycle output's mean
-
-  void make_pcg(const SolverOptions& options, int relax);
-  void destroy_pcg();
-  SolveResult run_pcg();
+  double rows_ = 0;  // a singular system's rows over all ranks: the V-cycle output's mean
 
   // The preconditioner of a singular system: one PFMG cycle, then the output's mean removed.
   // `self` is this solver (hypre hands the precond_data back untouched); the object is
