@@ -423,6 +423,55 @@ void Node::done() const {
 // ---------------------------------------------------------------------------------------------
 // Scene
 
+namespace {
+
+// `resolution: NAME` picks one of `resolutions: {NAME: {key.path: value, ...}}`: its entries are
+// overrides, applied in order, then the command line's once more, so that --set wins over the
+// preset it chose. `resolutions` is gone afterwards (the programs read the keys it set).
+void apply_resolution(YAML::Node& doc, const std::vector<std::string>& overrides) {
+  const YAML::Node presets = doc["resolutions"];
+  if (!presets.IsDefined()) {
+    UROSIM_CHECK(!doc["resolution"].IsDefined(),
+                 "resolution: this scene names no resolutions "
+                 "(a resolutions: map of presets) to choose from");
+    return;
+  }
+  UROSIM_CHECK(presets.IsMap(),
+               "resolutions: expected a map of named resolutions, each a map "
+               "of key.path: value, got ",
+               describe(presets));
+  std::vector<std::string> names;
+  for (const auto& kv : presets) {
+    names.push_back(kv.first.Scalar());
+    UROSIM_CHECK(kv.second.IsMap(), "resolutions.", names.back(),
+                 ": expected a map of key.path: value, got ", describe(kv.second));
+  }
+  const YAML::Node chosen = doc["resolution"];
+  UROSIM_CHECK(chosen.IsDefined() && chosen.IsScalar(),
+               "resolution: a scene with resolutions: "
+               "names the one it runs; accepted: ",
+               join(names, ", "));
+  const std::string name = chosen.Scalar();
+  const YAML::Node preset = presets[name];
+  UROSIM_CHECK(preset.IsDefined(), "resolution: '", name,
+               "' is not one of the scene's "
+               "resolutions; accepted: ",
+               join(names, ", "));
+  std::vector<std::string> entries;
+  for (const auto& kv : preset) {
+    YAML::Emitter value;
+    value << YAML::Flow << kv.second;
+    entries.push_back(cat(kv.first.Scalar(), "=", value.c_str()));
+  }
+  doc.remove("resolutions");
+  for (const auto& e : entries)
+    apply_override(doc, e);
+  for (const auto& o : overrides)
+    apply_override(doc, o);
+}
+
+}  // namespace
+
 Scene Scene::load(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
   UROSIM_CHECK(std::filesystem::is_regular_file(file), "scene file '", file.string(),
                "' not found");
@@ -447,6 +496,7 @@ Scene Scene::load(const std::filesystem::path& file, const std::vector<std::stri
   // An override may have replaced the whole document with a non-map; reject it as the file would
   // be.
   UROSIM_CHECK(scene.doc_.IsMap(), "scene '", file.string(), "' is not a map after overrides");
+  apply_resolution(scene.doc_, overrides);
 
   const YAML::Node& doc = scene.doc_;
   if (doc["scene"].IsDefined()) {

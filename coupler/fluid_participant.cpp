@@ -1,12 +1,20 @@
 #include "coupler/fluid_participant.hpp"
 
+#include <limits>
+
 #include "common/error.hpp"
 
 namespace urosim::coupler {
 
 LumenOutline FluidParticipant::connect(const WallRequest& request) {
   send_request(partner_, request);
-  return receive_outline(partner_);
+  LumenOutline outline = receive_outline(partner_);
+  lumen_each_window_ = request.lumen_each_window;
+  if (lumen_each_window_)
+    next_ = {outline.x, std::vector<double>(outline.contractions.size(),
+                                            std::numeric_limits<double>::quiet_NaN())};
+  stepped_ = next_;
+  return outline;
 }
 
 void FluidParticipant::initialize(const Ownership& ownership) {
@@ -19,7 +27,12 @@ WindowAction FluidParticipant::receive(std::vector<RoutedPoint>& points) {
   UROSIM_CHECK(word >= 1 && word <= 3, "coupler: the solid sent ", word,
                " where a window's word (1 step, 2 repeat, 3 finish) was due");
   const auto action = static_cast<WindowAction>(word);
-  if (action != WindowAction::kFinish) points = router_.receive_points();
+  // The step just taken had the lumen that came with its points; kFinish brings none.
+  stepped_ = next_;
+  if (action != WindowAction::kFinish) {
+    points = router_.receive_points();
+    if (lumen_each_window_) next_ = receive_lumen_state(partner_);
+  }
   return action;
 }
 

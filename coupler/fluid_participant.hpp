@@ -21,8 +21,12 @@ class FluidParticipant {
   LumenOutline connect(const WallRequest& request);
   /// Collective: the fluid's ownership (its ranks' boxes) to the solid.
   void initialize(const Ownership& ownership);
-  /// Collective: the solid's word and, unless kFinish, this rank's points (ascending by id).
+  /// Collective: the solid's word and, unless kFinish, this rank's points (ascending by id),
+  /// and the lumen's state when connect() asked for it.
   WindowAction receive(std::vector<RoutedPoint>& points);
+  /// The solid's lumen as it was for the fluid's last step (after the first exchange; the
+  /// outline's at t_0 before it), when connect() asked for it (WallRequest::lumen_each_window).
+  const LumenState& stepped_lumen() const { return stepped_; }
   /// Collective: each received point's force on the wall (dyn), in receive()'s order. `spread`:
   /// the total force the fluid's forcing put on the fluid in the step (dyn, over all ranks); it
   /// goes first, so the solid checks that what arrives is what the fluid felt, reversed.
@@ -32,6 +36,8 @@ class FluidParticipant {
  private:
   const Partner& partner_;
   PointRouter router_;
+  bool lumen_each_window_ = false;
+  LumenState stepped_, next_;  // the lumen of the last step taken, of the one to take
 };
 
 }  // namespace urosim::coupler

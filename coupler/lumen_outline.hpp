@@ -5,6 +5,7 @@
 /// points at t_0, which the fluid checks it can hold and keeps its blocks around. Sent once, by
 /// the solid's leader to every fluid rank, after the fluid said which spacing it wants.
 #include <array>
+#include <string>
 #include <vector>
 
 #include "coupler/partner.hpp"
@@ -16,6 +17,9 @@ struct LumenOutline {
   int columns = 0;             ///< nodes around each ring, in order around (the grid is periodic)
   std::vector<double> x;       ///< node (r, j) at 3 (r columns + j), cm
   std::vector<double> points;  ///< the IB points at t_0, 3 per point (cm)
+  std::vector<double> arc;     ///< each ring's arc length along the solid's centre line (cm)
+  /// The solid's travelling contractions, by name: LumenState::fronts follows this order.
+  std::vector<std::string> contractions;
 
   std::array<double, 3> node(int r, int j) const {
     const std::size_t n = 3 * (static_cast<std::size_t>(r) * columns + j);
@@ -27,6 +31,17 @@ struct LumenOutline {
 struct WallRequest {
   std::array<double, 3> spacing{};  ///< the fluid's cell sizes (cm): the points' spacing follows
   double wall_offset = 0;           ///< cm into the wall (the forcing's retraction)
+  /// The fluid measures the lumen (diagnostics: [lumen_flow]): the solid sends a LumenState
+  /// with every window's points. Otherwise nothing of it is made or sent.
+  bool lumen_each_window = false;
+};
+
+/// The lumen as the solid has it at the end of the window whose points go with it: the node
+/// grid (as LumenOutline::x) and each contraction's front (cm of arc length; NaN before it
+/// starts).
+struct LumenState {
+  std::vector<double> x;
+  std::vector<double> fronts;
 };
 
 /// Fluid side, collective over both programs (the fluid's leader sends).
@@ -38,5 +53,9 @@ WallRequest receive_request(const Partner& partner);
 void send_outline(const Partner& partner, const LumenOutline& outline);
 /// Fluid side, collective: on every fluid rank.
 LumenOutline receive_outline(const Partner& partner);
+/// Solid side, collective (the solid's leader sends), after a window's points.
+void send_lumen_state(const Partner& partner, const LumenState& state);
+/// Fluid side, collective: on every fluid rank.
+LumenState receive_lumen_state(const Partner& partner);
 
 }  // namespace urosim::coupler

@@ -39,7 +39,8 @@ SolidParticipant::SolidParticipant(const Partner& partner, const CouplingOptions
 }
 
 WallRequest SolidParticipant::connect() {
-  return receive_request(partner_);
+  request_ = receive_request(partner_);
+  return request_;
 }
 
 void SolidParticipant::initialize(std::vector<long> ids, std::vector<double> areas,
@@ -78,6 +79,7 @@ void SolidParticipant::send(WindowAction action, const std::vector<double>& y) {
     }
   }
   router_.send_points(*ownership_, points);
+  if (request_.lumen_each_window) send_lumen_state(partner_, lumen_);
 }
 
 void SolidParticipant::receive() {

@@ -41,8 +41,11 @@ class SolidParticipant {
   SolidParticipant(const Partner& partner, const CouplingOptions& options,
                    const CouplingClock& clock);
   /// Collective: the fluid's spacing, which sizes the IB points, and the offset into the wall it
-  /// wants them at.
+  /// wants them at, and whether it measures the lumen (then set_lumen() before each advance()).
   WallRequest connect();
+  bool wants_lumen() const { return request_.lumen_each_window; }
+  /// The lumen at the end of the window whose points advance() sends next.
+  void set_lumen(LumenState state) { lumen_ = std::move(state); }
   /// Collective: the points at t_0, at rest, to the fluid with the lumen's node grid (`outline`,
   /// its points set here from x), then the fluid's ownership back. `ids` and `areas` are kept;
   /// `x` is 3 per point (cm).
@@ -68,6 +71,8 @@ class SolidParticipant {
   void receive();                                                // into f_end_
 
   const Partner& partner_;
+  WallRequest request_;
+  LumenState lumen_;
   CouplingOptions options_;
   CouplingClock clock_;
   std::optional<Ownership> ownership_;  // from initialize()

@@ -287,7 +287,12 @@ FluidSetup read_fluid_setup(const Node& root, int ranks, const std::filesystem::
       });
   const double h_min = std::min({s.grid.h(0), s.grid.h(1), s.grid.h(2)});
   if (s.coupled && solid_wall) {
-    s.solid_lumen = solid_wall({{s.grid.h(0), s.grid.h(1), s.grid.h(2)}, s.retraction * h_min});
+    // The lumen diagnostics measure the solid's lumen as it moves: it comes every window.
+    const auto named =
+        root.has("diagnostics") ? root.texts("diagnostics") : std::vector<std::string>{};
+    const bool measures = std::find(named.begin(), named.end(), "lumen_flow") != named.end();
+    s.solid_lumen =
+        solid_wall({{s.grid.h(0), s.grid.h(1), s.grid.h(2)}, s.retraction * h_min, measures});
     // An end ring on a face, or tilted against it by a few degrees, lies within two cells of it.
     const double reach = 2 * std::max({s.grid.h(0), s.grid.h(1), s.grid.h(2)});
     for (int ring : {0, s.solid_lumen->rings - 1})

@@ -33,79 +33,124 @@ std::pair<double, double> max_at(double value, double at, MPI_Comm comm) {
   return {best.value, at};
 }
 
+// A lumen the fluid's own wall encloses: its axis is a grid direction (the ureter's: its line).
+class WallLumen final : public LumenGeometry {
+ public:
+  WallLumen(const Wall& w, const Grid& g) : w_(w) {
+    const double h = std::min({g.h(0), g.h(1), g.h(2)});
+    if (w.shape().kind == Kind::kUreter) {
+      const auto& lumen = *w.shape().lumen;
+      range_ = lumen.segment();
+      const int n = std::max(2, static_cast<int>(std::ceil((range_[1] - range_[0]) / h)) + 1);
+      for (int k = 0; k < n; ++k) {
+        const double s = range_[0] + (range_[1] - range_[0]) * k / (n - 1);
+        line_.push_back(lumen.centre(s));
+        line_axial_.push_back(s);
+      }
+      return;
+    }
+    const int a = w.along();
+    range_ = w.shape().kind == Kind::kChannel
+                 ? std::array<double, 2>{g.lower[a], g.upper[a]}
+                 : std::array<double, 2>{std::max(g.lower[a], w.shape().box[a][0]),
+                                         std::min(g.upper[a], w.shape().box[a][1])};
+    const int n = std::max(2, static_cast<int>(std::ceil((range_[1] - range_[0]) / h)) + 1);
+    for (int k = 0; k < n; ++k) {
+      std::array<double, 3> x = w.shape().centre;
+      if (w.shape().kind == Kind::kChannel) {
+        // The middle plane's line through the box's middle across.
+        for (int d = 0; d < 3; ++d)
+          if (d != a && d != w.shape().axis) x[d] = 0.5 * (g.lower[d] + g.upper[d]);
+      }
+      // Periodic ends are one point: stop short of the upper one.
+      const double f =
+          g.periodic[a] ? static_cast<double>(k) / n : static_cast<double>(k) / (n - 1);
+      x[a] = range_[0] + (range_[1] - range_[0]) * f;
+      line_.push_back(x);
+      line_axial_.push_back(x[a]);
+    }
+  }
+  std::array<double, 2> range() const override { return range_; }
+  void centre_line(double, double, std::vector<std::array<double, 3>>& x,
+                   std::vector<double>& axial) const override {
+    x = line_;
+    axial = line_axial_;
+  }
+  std::optional<LumenPlace> place(const std::array<double, 3>& x, double t) const override {
+    if (w_.shape().kind == Kind::kUreter) {
+      const auto s = w_.shape().lumen->arc_length_of(x);
+      if (!s) return std::nullopt;
+      const Eigen::Vector3d tangent = w_.shape().lumen->line().tangent(*s);
+      return LumenPlace{*s, {tangent[0], tangent[1], tangent[2]}};
+    }
+    if (!w_.in_lumen(x, t)) return std::nullopt;
+    LumenPlace p{x[w_.along()], {0, 0, 0}};
+    p.tangent[w_.along()] = 1;
+    return p;
+  }
+  bool in_core(const std::array<double, 3>& x, double t, double inset) const override {
+    return w_.in_lumen(x, t, -inset);
+  }
+  bool moves() const override { return w_.moves(); }
+  int along() const override { return w_.shape().kind == Kind::kUreter ? -1 : w_.along(); }
+
+ private:
+  const Wall& w_;
+  std::array<double, 2> range_{};
+  std::vector<std::array<double, 3>> line_;
+  std::vector<double> line_axial_;
+};
+
+const Wall& lumen_wall(const ImmersedWalls& walls) {
+  for (const Wall& w : walls.walls())
+    if (encloses(w)) return w;
+  throw InputError(
+      "diagnostics: lumen_flow needs a wall that encloses a lumen (a tube, duct, channel or "
+      "ureter under fluid.effects)");
+}
+
 }  // namespace
 
-LumenDiagnostics::LumenDiagnostics(const ImmersedWalls& walls) : walls_(walls) {
-  for (std::size_t w = 0; w < walls.walls().size() && wall_ < 0; ++w)
-    if (encloses(walls.walls()[w])) wall_ = static_cast<int>(w);
-  UROSIM_CHECK(wall_ >= 0,
-               "diagnostics: lumen_flow needs a wall that encloses a lumen (a tube, "
-               "duct, channel or ureter under fluid.effects)");
-  const Wall& w = walls.walls()[wall_];
-  const Grid& g = walls.transfer().grid();
-  const double h = std::min({g.h(0), g.h(1), g.h(2)});
+LumenDiagnostics::LumenDiagnostics(const ImmersedWalls& walls)
+    : transfer_(walls.transfer()),
+      own_(std::make_unique<WallLumen>(lumen_wall(walls), walls.transfer().grid())),
+      lumen_(own_.get()) {
+  const Wall& w = lumen_wall(walls);
+  const Grid& g = transfer_.grid();
   double across = std::numeric_limits<double>::infinity();
   for (int d = 0; d < 3; ++d)
     if (d != w.along()) across = std::min(across, g.h(d));
-  band_ = delta_half_width(walls.transfer().kernel()) * across;
-  if (w.shape().kind == Kind::kUreter) {
-    const auto& lumen = *w.shape().lumen;
-    range_ = lumen.segment();
-    const int n = std::max(2, static_cast<int>(std::ceil((range_[1] - range_[0]) / h)) + 1);
-    for (int k = 0; k < n; ++k) {
-      const double s = range_[0] + (range_[1] - range_[0]) * k / (n - 1);
-      line_.push_back(lumen.centre(s));
-      line_axial_.push_back(s);
-    }
-    return;
-  }
-  const int a = w.along();
-  range_ = w.shape().kind == Kind::kChannel
-               ? std::array<double, 2>{g.lower[a], g.upper[a]}
-               : std::array<double, 2>{std::max(g.lower[a], w.shape().box[a][0]),
-                                       std::min(g.upper[a], w.shape().box[a][1])};
-  const int n = std::max(2, static_cast<int>(std::ceil((range_[1] - range_[0]) / h)) + 1);
-  for (int k = 0; k < n; ++k) {
-    std::array<double, 3> x = w.shape().centre;
-    if (w.shape().kind == Kind::kChannel) {
-      // The middle plane's line through the box's middle across.
-      for (int d = 0; d < 3; ++d)
-        if (d != a && d != w.shape().axis) x[d] = 0.5 * (g.lower[d] + g.upper[d]);
-    }
-    // Periodic ends are one point: stop short of the upper one.
-    const double f = g.periodic[a] ? static_cast<double>(k) / n : static_cast<double>(k) / (n - 1);
-    x[a] = range_[0] + (range_[1] - range_[0]) * f;
-    line_.push_back(x);
-    line_axial_.push_back(x[a]);
-  }
+  init(across);
 }
 
-std::optional<LumenDiagnostics::Place> LumenDiagnostics::place(const std::array<double, 3>& x,
-                                                               double t) const {
-  const Wall& w = walls_.walls()[wall_];
-  if (w.shape().kind == Kind::kUreter) {
-    const auto s = w.shape().lumen->arc_length_of(x);
-    if (!s) return std::nullopt;
-    const Eigen::Vector3d tangent = w.shape().lumen->line().tangent(*s);
-    return Place{*s, {tangent[0], tangent[1], tangent[2]}};
-  }
-  if (!w.in_lumen(x, t)) return std::nullopt;
-  Place p{x[w.along()], {0, 0, 0}};
-  p.tangent[w.along()] = 1;
-  return p;
+LumenDiagnostics::LumenDiagnostics(const IbTransfer& transfer, const LumenGeometry& lumen,
+                                   std::vector<std::string> contractions)
+    : transfer_(transfer), lumen_(&lumen), contractions_(std::move(contractions)) {
+  const Grid& g = transfer_.grid();
+  fronts_.assign(contractions_.size(), std::numeric_limits<double>::quiet_NaN());
+  behind_peak_.assign(contractions_.size(), 0.0);
+  behind_peak_time_.assign(contractions_.size(), 0.0);
+  // The forcing cannot hold the wall's first rows of points off an open face (README, the
+  // coupled tube's test 1): the line's ends within the openings' reach are no urine's figures.
+  trim_ = 2 * std::max({g.h(0), g.h(1), g.h(2)});
+  init(std::min({g.h(0), g.h(1), g.h(2)}));
+}
+
+void LumenDiagnostics::init(double across) {
+  band_ = delta_half_width(transfer_.kernel()) * across;
+  range_ = lumen_->range();
 }
 
 std::vector<LumenDiagnostics::LumenCell> LumenDiagnostics::lumen_cells(const NavierStokes& ns,
                                                                        double t) const {
   const Grid& g = ns.grid();
-  const Wall& w = walls_.walls()[wall_];
   std::vector<LumenCell> cells;
   const auto& p = ns.state().p;
   for (std::size_t q = 0; q < p.size(); ++q)
     for_each_cell(p[q].box(), [&](int i, int j, int k) {
       const std::array<double, 3> x{g.centre(0, i), g.centre(1, j), g.centre(2, k)};
-      if (const auto at = place(x, t))
-        cells.push_back({static_cast<int>(q), {i, j, k}, *at, w.in_lumen(x, t, -band_)});
+      if (const auto at = lumen_->place(x, t))
+        cells.push_back({static_cast<int>(q), {i, j, k}, *at, lumen_->in_core(x, t, band_)});
     });
   return cells;
 }
@@ -114,17 +159,21 @@ LumenFigures LumenDiagnostics::measure(NavierStokes& ns) {
   ns.apply_boundaries();
   const Grid& g = ns.grid();
   const MPI_Comm comm = ns.decomposition().comm();
-  const IbTransfer& transfer = walls_.transfer();
+  const IbTransfer& transfer = transfer_;
   LumenFigures f;
   f.time = ns.state().time;
 
   // The centre line: each rank interpolates the points its cells hold.
+  std::vector<std::array<double, 3>> line;
+  std::vector<double> line_axial;
+  lumen_->centre_line(std::min({g.h(0), g.h(1), g.h(2)}), f.time, line, line_axial);
   std::vector<IbPoint> mine;
   std::vector<double> axial;
-  for (std::size_t k = 0; k < line_.size(); ++k)
-    if (transfer.patch_of(line_[k]) >= 0) {
-      mine.push_back({line_[k], 0.0});
-      axial.push_back(line_axial_[k]);
+  for (std::size_t k = 0; k < line.size(); ++k)
+    if (transfer.patch_of(line[k]) >= 0 && line_axial[k] >= range_[0] + trim_ &&
+        line_axial[k] <= range_[1] - trim_) {
+      mine.push_back({line[k], 0.0});
+      axial.push_back(line_axial[k]);
     }
   std::vector<std::array<double, 3>> u(mine.size());
   transfer.interpolate(ns.state().u, mine, u);
@@ -166,10 +215,17 @@ LumenFigures LumenDiagnostics::measure(NavierStokes& ns) {
   double reflux[4] = {0, 0, 0, 0};  // backward volume, its axial moment, volume, core volume
   double back_speed = 0;
   const double volume = g.cell_volume();
+  // Behind each started contraction: from the next front behind it (or the lumen's start).
+  const std::size_t nc = contractions_.size();
+  std::vector<double> behind(nc, 0.0), from(nc, -std::numeric_limits<double>::infinity());
+  for (std::size_t c = 0; c < nc; ++c)
+    for (std::size_t o = 0; o < nc; ++o)
+      if (!std::isnan(fronts_[o]) && fronts_[o] < fronts_[c])
+        from[c] = std::max(from[c], fronts_[o]);
   // A lumen at rest has the same cells every time; a moving one is found again.
-  if (walls_.walls()[wall_].moves() || !cells_) cells_ = lumen_cells(ns, ns.state().time);
+  if (lumen_->moves() || !cells_) cells_ = lumen_cells(ns, ns.state().time);
   for (const LumenCell& cell : *cells_) {
-    const Place* at = &cell.place;
+    const LumenPlace* at = &cell.place;
     const auto v = cell_velocity(ns, cell.patch, cell.index[0], cell.index[1], cell.index[2]);
     const double ua = v[0] * at->tangent[0] + v[1] * at->tangent[1] + v[2] * at->tangent[2];
     const double r = std::clamp((at->axial - range_[0]) / width - 0.5, 0.0, slabs - 1.0);
@@ -186,8 +242,15 @@ LumenFigures LumenDiagnostics::measure(NavierStokes& ns) {
       reflux[0] += volume;
       reflux[1] += at->axial * volume;
       back_speed = std::max(back_speed, -ua);
+      for (std::size_t c = 0; c < nc; ++c)
+        if (at->axial <= fronts_[c] && at->axial > from[c]) behind[c] += volume;
     }
   }
+  f.front = fronts_;
+  f.reflux_behind.assign(nc, 0.0);
+  if (nc > 0)
+    MPI_Allreduce(behind.data(), f.reflux_behind.data(), static_cast<int>(nc), MPI_DOUBLE, MPI_SUM,
+                  comm);
   std::vector<double> all(sums.size());
   MPI_Allreduce(sums.data(), all.data(), static_cast<int>(sums.size()), MPI_DOUBLE, MPI_SUM, comm);
   double reflux_all[4];
@@ -203,7 +266,7 @@ LumenFigures LumenDiagnostics::measure(NavierStokes& ns) {
   f.flow_rate_middle = all[3 * slab_of(0.5 * (range_[0] + range_[1])) + 1] / width;
   // The flow along the lumen, away from the openings' truncated kernels (3 slabs each end): in
   // steady flow it is one value, unless the wall leaks.
-  const int skip = ns.grid().periodic[walls_.walls()[wall_].along()] ? 0 : 3;
+  const int skip = lumen_->along() >= 0 && ns.grid().periodic[lumen_->along()] ? 0 : 3;
   f.flow_rate_min = std::numeric_limits<double>::infinity();
   f.flow_rate_max = -f.flow_rate_min;
   for (int s = skip; s < slabs - skip; ++s) {
@@ -231,6 +294,18 @@ LumenFigures LumenDiagnostics::record(NavierStokes& ns) {
     reflux_peak_ = f.reflux_volume;
     reflux_peak_time_ = f.time;
   }
+  for (std::size_t c = 0; c < contractions_.size(); ++c)
+    if (f.reflux_behind[c] > behind_peak_[c]) {
+      behind_peak_[c] = f.reflux_behind[c];
+      behind_peak_time_[c] = f.time;
+    }
+  // The initial pressure is no solution (the faces' pressures meet a field at rest): its
+  // gradient counts from the first step on.
+  if (ns.state().step > 0 && f.pressure_gradient_max > gradient_peak_) {
+    gradient_peak_ = f.pressure_gradient_max;
+    gradient_peak_at_ = f.pressure_gradient_max_at;
+    gradient_peak_time_ = f.time;
+  }
   return f;
 }
 
@@ -248,46 +323,66 @@ void LumenDiagnostics::report(NavierStokes& ns, Summary& summary,
     summary.result("lumen_" + names[k], values[k]);
   summary.result("lumen_reflux_volume_peak", reflux_peak_);
   summary.result("lumen_reflux_volume_peak_time", reflux_peak_time_);
+  // The chapter 6 figures (issue 6) under their own names.
+  summary.result("max_pressure_gradient", gradient_peak_);
+  summary.result("max_pressure_gradient_at_cm", gradient_peak_at_);
+  summary.result("max_pressure_gradient_time_s", gradient_peak_time_);
+  summary.result("mean_bolus_velocity", f.bolus_velocity_eq_6_2);
+  summary.result("mean_bolus_velocity_section_mean", f.bolus_velocity_section_mean);
+  for (std::size_t c = 0; c < contractions_.size(); ++c) {
+    summary.result("reflux_volume_" + contractions_[c], behind_peak_[c]);
+    summary.result("reflux_volume_" + contractions_[c] + "_time_s", behind_peak_time_[c]);
+  }
 }
 
-std::vector<std::string> LumenDiagnostics::columns() {
-  return {"time",
-          "centre_line_max_velocity",
-          "centre_line_max_at",
-          "bolus_velocity_eq_6_2",
-          "bolus_velocity_section_mean",
-          "flow_rate_middle",
-          "flow_rate_min",
-          "flow_rate_max",
-          "pressure_gradient_max",
-          "pressure_gradient_max_at",
-          "reflux_volume",
-          "reflux_centroid",
-          "reflux_max_speed",
-          "reflux_max_flow_rate",
-          "reflux_max_flow_rate_at",
-          "volume",
-          "core_volume"};
+std::vector<std::string> LumenDiagnostics::columns() const {
+  std::vector<std::string> names{"time",
+                                 "centre_line_max_velocity",
+                                 "centre_line_max_at",
+                                 "bolus_velocity_eq_6_2",
+                                 "bolus_velocity_section_mean",
+                                 "flow_rate_middle",
+                                 "flow_rate_min",
+                                 "flow_rate_max",
+                                 "pressure_gradient_max",
+                                 "pressure_gradient_max_at",
+                                 "reflux_volume",
+                                 "reflux_centroid",
+                                 "reflux_max_speed",
+                                 "reflux_max_flow_rate",
+                                 "reflux_max_flow_rate_at",
+                                 "volume",
+                                 "core_volume"};
+  for (const auto& c : contractions_) {
+    names.push_back("front_" + c);
+    names.push_back("reflux_volume_" + c);
+  }
+  return names;
 }
 
-std::vector<double> LumenDiagnostics::row(const LumenFigures& f) {
-  return {f.time,
-          f.centre_line_max_velocity,
-          f.centre_line_max_at,
-          f.bolus_velocity_eq_6_2,
-          f.bolus_velocity_section_mean,
-          f.flow_rate_middle,
-          f.flow_rate_min,
-          f.flow_rate_max,
-          f.pressure_gradient_max,
-          f.pressure_gradient_max_at,
-          f.reflux_volume,
-          f.reflux_centroid,
-          f.reflux_max_speed,
-          f.reflux_max_flow_rate,
-          f.reflux_max_flow_rate_at,
-          f.volume,
-          f.core_volume};
+std::vector<double> LumenDiagnostics::row(const LumenFigures& f) const {
+  std::vector<double> v{f.time,
+                        f.centre_line_max_velocity,
+                        f.centre_line_max_at,
+                        f.bolus_velocity_eq_6_2,
+                        f.bolus_velocity_section_mean,
+                        f.flow_rate_middle,
+                        f.flow_rate_min,
+                        f.flow_rate_max,
+                        f.pressure_gradient_max,
+                        f.pressure_gradient_max_at,
+                        f.reflux_volume,
+                        f.reflux_centroid,
+                        f.reflux_max_speed,
+                        f.reflux_max_flow_rate,
+                        f.reflux_max_flow_rate_at,
+                        f.volume,
+                        f.core_volume};
+  for (std::size_t c = 0; c < contractions_.size(); ++c) {
+    v.push_back(f.front[c]);
+    v.push_back(f.reflux_behind[c]);
+  }
+  return v;
 }
 
 }  // namespace urosim::fluid

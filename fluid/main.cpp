@@ -34,6 +34,7 @@
 #include "fluid/ib_verification.hpp"
 #include "fluid/immersed_walls.hpp"
 #include "fluid/lumen_diagnostics.hpp"
+#include "fluid/solid_lumen.hpp"
 #include "fluid/verification.hpp"
 
 namespace fs = std::filesystem;
@@ -225,6 +226,7 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out,
   summary = Summary(scene.name());
   const Node root = scene.root();
   root.has("scene");
+  root.has("resolution");  // applied by Scene::load
   root.has("solid");
   std::optional<coupler::CouplingOptions> coupling;
   if (partner) coupling = coupler::read_coupling(root);
@@ -332,15 +334,23 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out,
       probe_columns.push_back(p.name + q);
   std::unique_ptr<CsvWriter> series, probes, lumen_csv;
   // The lumen's urodynamics (diagnostics: [lumen_flow]), in lumen.csv at every series row.
+  // Coupled, the lumen is the solid's, as it was for the last step taken.
   std::unique_ptr<LumenDiagnostics> lumen;
+  std::unique_ptr<SolidLumen> solid_lumen;
   if (std::find(s.verifications.begin(), s.verifications.end(), "lumen_flow") !=
-      s.verifications.end())
-    lumen = std::make_unique<LumenDiagnostics>(*walls);
+      s.verifications.end()) {
+    if (coupled) {
+      solid_lumen = std::make_unique<SolidLumen>(*s.solid_lumen);
+      lumen = std::make_unique<LumenDiagnostics>(coupled->ib().transfer(), *solid_lumen,
+                                                 s.solid_lumen->contractions);
+    } else {
+      lumen = std::make_unique<LumenDiagnostics>(*walls);
+    }
+  }
   if (leader) {
     series = std::make_unique<CsvWriter>(out / "series.csv", columns);
     if (!s.probes.empty()) probes = std::make_unique<CsvWriter>(out / "probes.csv", probe_columns);
-    if (lumen)
-      lumen_csv = std::make_unique<CsvWriter>(out / "lumen.csv", LumenDiagnostics::columns());
+    if (lumen) lumen_csv = std::make_unique<CsvWriter>(out / "lumen.csv", lumen->columns());
   }
   const double series_every = s.series_every > 0 ? s.series_every : s.end_time / 200;
   double next_series = ns.state().time, next_fields = ns.state().time + s.fields_every,
@@ -363,8 +373,12 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out,
       if (probes) probes->row(prow);
     }
     if (lumen) {
+      if (solid_lumen) {
+        solid_lumen->update(participant->stepped_lumen().x);
+        lumen->set_fronts(participant->stepped_lumen().fronts);
+      }
       const auto f = lumen->record(ns);
-      if (lumen_csv) lumen_csv->row(LumenDiagnostics::row(f));
+      if (lumen_csv) lumen_csv->row(lumen->row(f));
     }
   };
   write_fields();

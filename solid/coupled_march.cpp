@@ -94,11 +94,12 @@ double relative(const std::array<double, 3>& a, const std::array<double, 3>& b) 
 
 }  // namespace
 
-CoupledMarchFigures march_coupled(SolidSolver& solver, FluidLoad& load,
-                                  const geometry::IbPointSet& points, const LumenPoints& lumen,
-                                  coupler::SolidParticipant& participant,
-                                  const coupler::CouplingClock& clock, double end_time, double ramp,
-                                  const std::function<void(const SolidSolver&)>& record) {
+CoupledMarchFigures march_coupled(
+    SolidSolver& solver, FluidLoad& load, const geometry::IbPointSet& points,
+    const LumenPoints& lumen, coupler::SolidParticipant& participant,
+    const coupler::CouplingClock& clock, double end_time, double ramp,
+    const std::function<void(const SolidSolver&)>& record,
+    const std::function<coupler::LumenState(const std::vector<double>&, double)>& lumen_state) {
   CoupledMarchFigures fig;
   const long windows = std::lround(end_time / clock.fluid_dt());
   const long n = clock.substeps();
@@ -131,6 +132,7 @@ CoupledMarchFigures march_coupled(SolidSolver& solver, FluidLoad& load,
       const double t_end = clock.window_start(w + 1);
       const double factor = ramp > 0 ? std::min(1.0, t_end / ramp) : 1.0;
       const double t1 = wall_now();
+      if (participant.wants_lumen()) participant.set_lumen(lumen_state(solver.state().x, t_end));
       done = participant.advance(
           lumen.positions(solver.state().x),
           point_positions(points, lumen.lumen_nodes(), solver.velocity_now(factor)));

@@ -59,11 +59,14 @@ struct CoupledMarchFigures {
 
 /// Marches `solver` (whose effects hold `load`) to `end_time` in the clock's windows; `record`
 /// after each accepted window. `ramp` (s, 0: none) scales every load as in a dynamic run.
-CoupledMarchFigures march_coupled(SolidSolver& solver, FluidLoad& load,
-                                  const geometry::IbPointSet& points, const LumenPoints& lumen,
-                                  coupler::SolidParticipant& participant,
-                                  const coupler::CouplingClock& clock, double end_time, double ramp,
-                                  const std::function<void(const SolidSolver&)>& record);
+/// `lumen_state` (nodal positions, time at the window's end) gives what goes with each window's
+/// points when the fluid measures the lumen (participant.wants_lumen()).
+CoupledMarchFigures march_coupled(
+    SolidSolver& solver, FluidLoad& load, const geometry::IbPointSet& points,
+    const LumenPoints& lumen, coupler::SolidParticipant& participant,
+    const coupler::CouplingClock& clock, double end_time, double ramp,
+    const std::function<void(const SolidSolver&)>& record,
+    const std::function<coupler::LumenState(const std::vector<double>&, double)>& lumen_state);
 
 /// The coupling's figures for summary.yaml: `coupling` (scheme, substeps, windows, iterations)
 /// and `conservation`.

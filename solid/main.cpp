@@ -26,6 +26,7 @@
 #include "coupler/partner_watch.hpp"
 #include "coupler/solid_participant.hpp"
 #include "solid/coupled_march.hpp"
+#include "solid/effects/contraction.hpp"
 #include "solid/effects/fluid_load.hpp"
 #include "solid/effects/registry.hpp"
 #include "solid/mesh_outputs.hpp"
@@ -68,6 +69,7 @@ int run(const Args& args, Summary& summary, fs::path& out, const coupler::Partne
   summary = Summary(scene.name());
   const Node root = scene.root();
   root.has("scene");
+  root.has("resolution");  // applied by Scene::load
   root.has("output");
   root.has("diagnostics");
   root.has("coupling");
@@ -160,6 +162,7 @@ int run(const Args& args, Summary& summary, fs::path& out, const coupler::Partne
   std::optional<LumenPoints> lumen;
   std::optional<WallShearStress> shear;  // coupled: from the fluid's forces at the points
   FluidLoad* fluid_load = nullptr;
+  std::vector<const Contraction*> contractions;
   if (partner) {
     participant.emplace(*partner, *coupling, *clock);
     const coupler::WallRequest request = participant->connect();
@@ -172,14 +175,21 @@ int run(const Args& args, Summary& summary, fs::path& out, const coupler::Partne
     auto load = std::make_unique<FluidLoad>(points, lumen_nodes, participant->history());
     fluid_load = load.get();
     effects.push_back(std::move(load));
-    participant->initialize(points.id, points.area, lumen->positions(model.mesh().x),
-                            {grid.rings, grid.columns, grid.x, {}});
     std::vector<double> arc;
     std::vector<std::array<double, 3>> tangent;
     for (const auto& r : model.mesh().rings) {
       arc.push_back(r.arc_length);
       tangent.push_back(r.tangent);
     }
+    // The fluid's lumen diagnostics split the reflux by the contractions' fronts.
+    std::vector<std::string> names;
+    for (const auto& e : effects)
+      if (const auto* c = dynamic_cast<const Contraction*>(e.get())) {
+        contractions.push_back(c);
+        names.push_back(c->name().empty() ? cat("contraction", contractions.size()) : c->name());
+      }
+    participant->initialize(points.id, points.area, lumen->positions(model.mesh().x),
+                            {grid.rings, grid.columns, grid.x, {}, arc, names});
     shear.emplace(points, lumen_nodes, grid.columns, std::move(arc), std::move(tangent));
     summary.set("resolution", "ib_points", points.size());
     log_info("solid: coupled, ", points.size(), " IB points, ", clock->substeps(), " substeps of ",
@@ -292,11 +302,24 @@ int run(const Args& args, Summary& summary, fs::path& out, const coupler::Partne
     Progress progress(setup.end_time, "t");
     CoupledMarchFigures figures;
     try {
-      figures = march_coupled(solver, *fluid_load, points, *lumen, *participant, *clock,
-                              setup.end_time, setup.relaxation.ramp, [&](const SolidSolver& s) {
-                                record(s);
-                                progress.update(s.state().time, s.state().step);
-                              });
+      // What the fluid measures the lumen by: its node grid and the contractions' fronts.
+      const auto lumen_state = [&](const std::vector<double>& x, double t) {
+        coupler::LumenState state;
+        state.x.reserve(3 * lumen_nodes.size());
+        for (int n : lumen_nodes)
+          state.x.insert(state.x.end(), x.begin() + 3 * n, x.begin() + 3 * n + 3);
+        for (const Contraction* c : contractions)
+          state.fronts.push_back(c->front(t));
+        return state;
+      };
+      figures = march_coupled(
+          solver, *fluid_load, points, *lumen, *participant, *clock, setup.end_time,
+          setup.relaxation.ramp,
+          [&](const SolidSolver& s) {
+            record(s);
+            progress.update(s.state().time, s.state().step);
+          },
+          lumen_state);
     } catch (const RunError& e) {
       // The explicit scheme's known failure: a wall the fluid's added mass outweighs.
       if (coupling->scheme != coupler::Scheme::kExplicit) throw;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <limits>
 
 #include "common/error.hpp"
 #include "solid/effects/registry.hpp"
@@ -39,6 +40,7 @@ Contraction::Contraction(const Node& node, const SolidModel& model) {
                  "'; accepted: letters, digits and '_' (it becomes part of the result names)");
     label_ += " " + name;
     prefix_ += name + "_";
+    name_ = name;
   }
   model_ = node.choice("model", {"constant_window", "time_window"}) == "constant_window"
                ? Model::constant_window
@@ -129,6 +131,12 @@ Contraction::Contraction(const Node& node, const SolidModel& model) {
   }
   scratch_.resize(3 * widest);
   loaded_.resize(widest);
+}
+
+double Contraction::front(double t) const {
+  if (t < start_time_) return std::numeric_limits<double>::quiet_NaN();
+  const double travelled = std::min(speed_ * (t - start_time_), path_length_);
+  return antegrade_ ? start_ + travelled : start_ - travelled;
 }
 
 double Contraction::time_factor(double tau) const {

@@ -64,9 +64,13 @@ class Contraction final : public SolidEffect {
                   std::span<double> f) override;
   void results(std::map<std::string, double>& out) const override;
 
-  double pressure() const { return pressure_; }  ///< Ba
-  double window() const { return window_; }      ///< s (time_window)
-  double ramp() const { return ramp_; }          ///< s (time_window)
+  double pressure() const { return pressure_; }      ///< Ba
+  const std::string& name() const { return name_; }  ///< "" when unnamed
+  /// The wave's front at time t: start +- speed (t - start_time) along its path, held at `end`
+  /// once it has left (cm of arc length); NaN before start_time.
+  double front(double t) const;
+  double window() const { return window_; }  ///< s (time_window)
+  double ramp() const { return ramp_; }      ///< s (time_window)
   /// The time-window load factor g(tau) of Eq 5.15 (errata), tau = t - t_k: 0 before, tau / ramp
   /// on [0, ramp], 1 on [ramp, window - ramp], (window - tau) / ramp on [window - ramp, window].
   double time_factor(double tau) const;
@@ -75,7 +79,7 @@ class Contraction final : public SolidEffect {
   /// Adds ring k's inward load, `scale` (Ba) x each node's area, to f; returns the sum of |f|.
   double load_ring(int k, std::span<const double> x, double scale, std::span<double> f);
 
-  std::string label_, prefix_;
+  std::string name_, label_, prefix_;
   Model model_ = Model::constant_window;
   double pressure_ = 0, area_per_node_ = 0, speed_ = 0;
   double start_ = 0, start_time_ = 0, path_length_ = 0;

@@ -5,13 +5,14 @@
 # Extra arguments after NAME go to the benchmark (solid: --quick, --meshes 0,1, --no-peer, --reps N;
 # ureter: --reps N, --threads 1,2, --passage; fluid: --quick, --reps N, --no-peer, --sizes 64,128,192,
 # --ranks 1,2, --peer-sizes 64,128, --tables 1,2,3,4; ib: --quick, --reps N, --tables 1,2,3,4,5,
-# --domains DIR).
+# --domains DIR; fsi: --windows N, --resolutions thesis,coarse, --schemes explicit,implicit,
+# --variants multi_direct,conjugate_gradient, --np-fluid N).
 set -euo pipefail
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 ROOT="$(cd "$HERE/../.." && pwd)"
 PY=/usr/bin/python3
 OUT="${UROSIM_BENCH_OUT:-$ROOT/out/bench}"
-NAMES=(solid ureter fluid ib)
+NAMES=(solid ureter fluid ib fsi)
 
 [ $# -ge 1 ] || { echo "usage: run_bench.sh BUILD_DIR [NAME]; names: ${NAMES[*]}" >&2; exit 2; }
 BUILD="$(cd "$1" 2>/dev/null && pwd)" || { echo "run_bench: build dir '$1' not found" >&2; exit 2; }
@@ -64,11 +65,18 @@ bench_ib() {
   "$PY" "$HERE/ib_bench.py" --build "$BUILD" --out "$OUT" "${EXTRA[@]}"
 }
 
+bench_fsi() {
+  [ -x "$BUILD/fluid/fluid" ] && [ -x "$BUILD/solid/solid" ] || { echo "run_bench: $BUILD/fluid/fluid or solid/solid missing; build: cmake --build $BUILD" >&2; exit 2; }
+  mkdir -p "$OUT"
+  "$PY" "$HERE/fsi_bench.py" --build "$BUILD" --out "$OUT" "${EXTRA[@]}"
+}
+
 case "$NAME" in
   "") for n in "${NAMES[@]}"; do "bench_$n"; done ;;
   solid) bench_solid ;;
   ureter) bench_ureter ;;
   fluid) bench_fluid ;;
   ib) bench_ib ;;
+  fsi) bench_fsi ;;
   *) echo "run_bench: unknown benchmark '$NAME'; accepted: ${NAMES[*]} (or none for all)" >&2; exit 2 ;;
 esac

@@ -7,7 +7,7 @@
 #  - the lumen's openings as `region: lumen` (the solid's end rings, fluid/solid_lumen.hpp) give
 #    the discs' series bit for bit (the 16-gon holds the same face cells);
 #  - blocks around the solid's lumen (fewer cells, ok), and a box too small for it refused;
-#  - the wall shear stress of Poiseuille flow through the tube;
+#  - the wall shear stress of Poiseuille flow through the tube, and the lumen diagnostics there;
 #  - a wall a tenth of the fluid's density: the explicit scheme's failure is reported as such,
 #    the implicit scheme runs (test 4), and capped at one iteration it is reported as diverged;
 #  - fluid on 1, 2 and 4 ranks, the solid on 1 and 2 threads: the same results (test 5);
@@ -100,12 +100,26 @@ else fail "narrow box: exit $rc"; tail -3 "$work/narrow.log"; fi
 # middle half's axial shear against r dP / (2 L) = 1.25 dyn/cm2 within 15%, the rigid IB pipe's
 # bound (tests/integration/ib_verification_test: the kernel's first-order error at 5 cells).
 timeout 300 "$root/run" "$scene" --out "$work/wss" --set fluid.boundaries.z_hi.0.pressure=0Ba \
-  --set solid.material.young=500kPa --set time.end=1.2ms >"$work/wss.log" 2>&1
+  --set solid.material.young=500kPa --set time.end=1.2ms --set "diagnostics=[lumen_flow]" \
+  >"$work/wss.log" 2>&1
 tau=$(value "$work/wss/summary.yaml" results.wall_shear_stress_middle_axial 2>/dev/null || echo 0)
 if [[ -f $work/wss/wall_shear_stress.csv ]] &&
    "$py" -c "import sys; sys.exit(0 if abs(float(sys.argv[1]) / 1.25 - 1) < 0.15 else 1)" "$tau"; then
   ok "wall shear stress, Poiseuille: $tau dyn/cm2 against 1.25 (bound 15%)"
 else fail "wall shear stress: $tau against 1.25"; tail -3 "$work/wss.log"; fi
+# The lumen diagnostics on the solid's lumen (fluid/solid_lumen.hpp), same run: no urine moves
+# backwards in the core; the sections carry one flow (measured 0.8% apart: the wall's slip
+# leaks a little); the centre line's largest pressure gradient is dP / L = 25 dyn/cm3 within the
+# same 15% (measured +12%, at 0.05 cm, where the inlet's truncated kernels still bend it).
+if "$py" - "$work/wss/summary.yaml" <<'PYEOF'
+import sys, yaml
+r = yaml.safe_load(open(sys.argv[1]))['results']
+lo, hi, g = r['lumen_flow_rate_min'], r['lumen_flow_rate_max'], r['lumen_pressure_gradient_max']
+print('  reflux %g cm3, flow %.4g..%.4g cm3/s, gradient %.4g dyn/cm3' % (r['lumen_reflux_volume'], lo, hi, g))
+sys.exit(0 if r['lumen_reflux_volume'] == 0 and lo > 0 and hi / lo - 1 < 0.02 and abs(g / 25 - 1) < 0.15 else 1)
+PYEOF
+then ok "lumen diagnostics on the solid's lumen, Poiseuille: no reflux, one flow, dP / L"
+else fail "lumen diagnostics on the solid's lumen"; fi
 
 # 3. A light wall: explicit fails and says why; implicit runs; capped at one iteration, the
 # implicit iterations are reported as diverged (not taken).

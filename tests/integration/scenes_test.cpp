@@ -66,10 +66,10 @@ TEST(SingleElementScenes, TriaxialTracesTheTable) {
   single_element("configs/single_element_triaxial.yaml", 0.3);
 }
 
-// The demo runs to its end and leaves a complete output: a summary, fields readable by ParaView
-// (the XDMF lists every step the .h5 holds) and the series.
-TEST(DemoScene, RunsAndLeavesItsOutputs) {
-  const auto r = run_solid("configs/demo.yaml", {}, "demo");
+// The struck tube (the solid demo of old) runs to its end and leaves a complete output: a summary,
+// fields readable by ParaView (the XDMF lists every step the .h5 holds) and the series.
+TEST(TubeStruckScene, RunsAndLeavesItsOutputs) {
+  const auto r = run_solid("configs/tube_struck.yaml", {}, "tube_struck");
   ASSERT_EQ(r.status, 0) << r.log;
   EXPECT_EQ(r.summary["status"].as<std::string>(), "ok");
   EXPECT_TRUE(std::filesystem::exists(r.out / "fields.xdmf"));

@@ -326,5 +326,32 @@ TEST(Scene, DidYouMean) {
   EXPECT_EQ(did_you_mean("x", {}), "");
 }
 
+// A named resolution's entries are overrides; the command line's --set wins over them.
+TEST(SceneResolution, PresetAppliesAndSetWins) {
+  const char* text = R"(
+scene: r
+resolution: coarse
+resolutions:
+  coarse: {fluid.grid.cells: [8, 8, 16], solid.mesh.resolution: mesh5}
+  thesis: {fluid.grid.cells: [64, 448, 680], solid.mesh.resolution: mesh4}
+fluid: {grid: {cells: [1, 1, 1]}}
+solid: {mesh: {resolution: mesh1}}
+)";
+  const Scene coarse = load(text);
+  EXPECT_EQ(coarse.root().child("fluid").child("grid").quantities("cells", Dim::none, 3)[2], 16);
+  EXPECT_EQ(coarse.root().child("solid").child("mesh").text("resolution"), "mesh5");
+  EXPECT_FALSE(coarse.root().raw()["resolutions"].IsDefined());
+  const Scene thesis = load(text, {"resolution=thesis", "solid.mesh.resolution=mesh3"});
+  EXPECT_EQ(thesis.root().child("fluid").child("grid").quantities("cells", Dim::none, 3)[1], 448);
+  EXPECT_EQ(thesis.root().child("solid").child("mesh").text("resolution"), "mesh3");
+  EXPECT_NE(coarse.hash(), thesis.hash());
+  const std::string unknown = error_of([&] { load(text, {"resolution=fine"}); });
+  EXPECT_TRUE(
+      contains(unknown, "'fine' is not one of the scene's resolutions; accepted: coarse, thesis"))
+      << unknown;
+  const std::string none = error_of([] { load("scene: r\nresolution: thesis\n"); });
+  EXPECT_TRUE(contains(none, "names no resolutions")) << none;
+}
+
 }  // namespace
 }  // namespace urosim

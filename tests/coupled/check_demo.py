@@ -1,0 +1,56 @@
+#!/usr/bin/env python3
+"""The coupled demo (configs/demo.yaml, issue 6): it runs, leaves its outputs, and its lumen
+figures agree with the solid that made them.
+Usage: check_demo.py OUT (run under /usr/bin/python3: PyYAML)."""
+import csv
+import math
+import os
+import sys
+
+import yaml
+
+out = sys.argv[1]
+s = yaml.safe_load(open(out + '/summary.yaml'))
+c, r = s['coupling'], s['results']
+rows = list(csv.DictReader(open(out + '/lumen.csv')))
+col = lambda name: [float(x[name]) for x in rows]
+t, front, behind, reflux = col('time'), col('front_A'), col('reflux_volume_A'), col('reflux_volume')
+
+# The front that comes with a row is the solid's at that row's time (3.5 cm/s from 0.4 cm at
+# t = 0): a lumen state one window late or early is 0.00175 cm off, far above round-off.
+front_off = max(abs(f - (0.4 + 3.5 * x)) for f, x in zip(front[1:], t[1:]))
+# The reflux behind A is a part of all reflux (the core's backward volume), never more.
+behind_excess = max(b - a for a, b in zip(reflux, behind))
+files = ['coupled.xdmf', 'fields.xdmf', 'solid_fields.xdmf', 'solid_ib_points.xdmf', 'lumen.csv',
+         'lumen_sections.csv', 'wall_shear_stress.csv', 'rings.csv', 'lumen_vs_time.png',
+         'wall_shear_stress.png', 'lumen_sections.png']
+missing = [f for f in files if not os.path.isfile(os.path.join(out, f))]
+keys = ['max_wall_shear_stress', 'reflux_volume_A', 'max_pressure_gradient', 'mean_bolus_velocity']
+checks = [
+    ('status', s['status'], s['status'] == 'ok'),
+    ('windows', c['windows'], c['windows'] == 40 and abs(r['final_time'] - 0.02) < 1e-9),
+    ('outputs missing', missing, not missing),
+    ('chapter 6 keys', [k for k in keys if k not in r],
+     all(k in r and math.isfinite(r[k]) for k in keys)),
+    ('rows (every 0.5 ms and t = 0)', len(rows), len(rows) == 41),
+    ('front_A against 0.4 + 3.5 t (cm)', front_off, front_off < 1e-9),
+    ('reflux behind A - all reflux (cm3)', behind_excess, behind_excess <= 1e-15),
+    # The contraction squeezes urine both ways from its front: some moves backwards behind it.
+    ('reflux_volume_A > 0 (cm3)', r['reflux_volume_A'], r['reflux_volume_A'] > 0),
+    # As the coupled ureter segment (check_ureter_segment.py): bounded, balanced, held.
+    # Measured 1 of 40 windows at the cap of 50 (off by 0.27 of the wall's motion, early on, when
+    # that motion is small; a window off by more than all of it stops the run): a tenth bounds it.
+    ('windows_at_iteration_cap', c['windows_at_iteration_cap'], c['windows_at_iteration_cap'] <= 4),
+    ('energy_imbalance_relative', r['energy_imbalance_relative'],
+     abs(r['energy_imbalance_relative']) < 1e-10),
+    ('max_divergence_scaled', r['max_divergence_scaled'], r['max_divergence_scaled'] < 1e-6),
+    ('substep_force_mismatch', s['conservation']['substep_force_mismatch'],
+     s['conservation']['substep_force_mismatch'] < 1e-10),
+]
+failed = 0
+for name, value, ok in checks:
+    print('%-36s %-24s %s' % (name, value, 'ok' if ok else 'FAILED'))
+    failed += not ok
+print('iterations a window: mean %.1f, max %d; wall %.0f s'
+      % (c['iterations_mean'], c['iterations_max'], s['wall_seconds']))
+sys.exit(1 if failed else 0)
