@@ -28,8 +28,9 @@ resolutions:
   coarse: {}
   thesis: {fluid.grid.cells: [64, 448, 680], fluid.grid.lower: [-0.25 cm, -2 cm, 0],
            fluid.grid.upper: [0.25 cm, 2 cm, 22.5 cm], time.fluid_dt: 1e-4 s,
-           solid.mesh.resolution: mesh4, solid.mesh.element_size: 0.7 cm, solid.ib_points.h: 0.0078 cm}
-time: {end: 1 s, fluid_dt: 0.5 ms, solid_dt: auto}
+           solid.mesh.resolution: mesh4, solid.mesh.element_size: 0.7 cm, solid.ib_points.h: 0.0078 cm,
+           time.solid_dt: 2.5 us}
+time: {end: 1 s, fluid_dt: 0.5 ms, solid_dt: 4 us}
 output: {dir: out/ch6_3_linear_wall, series_every: 5 ms, fields_every: 50 ms}
 fluid:
   ranks: 2

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Coupled (FSI) benchmark: what a coupled step of the chapter 6 ureter costs, and where it goes.
 
-usage: fsi_bench.py --build BUILD [--out DIR] [--windows N] [--resolutions thesis,coarse]
+usage: fsi_bench.py --build BUILD [--out DIR] [--windows N] [--implicit-windows N] [--full]
+                    [--resolutions thesis,coarse]
                     [--schemes explicit,implicit] [--variants multi_direct,conjugate_gradient]
                     [--scene configs/ch6_2_healthy.yaml] [--np-fluid N]
 
@@ -151,7 +152,13 @@ def main():
     ap.add_argument('--build', required=True)
     ap.add_argument('--out', default=os.path.join(ROOT, 'out', 'bench'))
     ap.add_argument('--scene', default=SCENE)
-    ap.add_argument('--windows', type=int, default=3, help='coupled steps a run (3)')
+    ap.add_argument('--windows', type=int, default=2, help='coupled steps an explicit run (2)')
+    ap.add_argument('--implicit-windows', type=int, default=1,
+                    help='coupled steps an implicit run (1: at the thesis resolution its window '
+                         'is tens of fluid steps)')
+    ap.add_argument('--full', action='store_true',
+                    help='the implicit scheme with both forcing solves at the thesis resolution '
+                         '(multi_direct there caps at every step: hours)')
     ap.add_argument('--resolutions', default='thesis,coarse')
     ap.add_argument('--schemes', default='explicit,implicit')
     ap.add_argument('--variants', default='multi_direct,conjugate_gradient')
@@ -164,20 +171,26 @@ def main():
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
     t_start, load_start, others = time.time(), loadavg(), OtherLoad()
-    log('fsi bench: %s, %d windows a run; load average %s'
-        % (os.path.relpath(args.scene, ROOT), args.windows, load_start))
+    log('fsi bench: %s, %d windows an explicit run, %d an implicit one; load average %s'
+        % (os.path.relpath(args.scene, ROOT), args.windows, args.implicit_windows, load_start))
     rows = []
     for resolution in args.resolutions.split(','):
         for scheme in args.schemes.split(','):
             for variant in args.variants.split(','):
+                implicit = scheme == 'implicit'
+                if (implicit and resolution == 'thesis' and variant == 'multi_direct' and
+                        not args.full):
+                    continue
                 rows.append(run_case(args.build, work, args.scene, resolution, scheme, variant,
-                                     args.windows, args.np_fluid))
+                                     args.implicit_windows if implicit else args.windows,
+                                     args.np_fluid))
     header = ['# FSI benchmark', '',
               '%s; %s, %d cpus. Took %.1f min. Other work used %.2f of the cores on average; '
-              'load average %s at the start, %s at the end. %d windows a run, from t = 0.'
+              'load average %s at the start, %s at the end. From t = 0: %d windows an explicit '
+              'run, %d an implicit one.'
               % (time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime(t_start)), cpu_model(),
                  os.cpu_count() or 1, (time.time() - t_start) / 60, others.cores(), load_start,
-                 loadavg(), args.windows), '']
+                 loadavg(), args.windows, args.implicit_windows), '']
     text = '\n'.join(header + format_table(rows)) + '\n'
     print(text)
     os.makedirs(args.out, exist_ok=True)

@@ -1,4 +1,5 @@
-# The coupled ureter as far as it goes (issue 6; README "The coupled ureter: where it stands"):
+# The coupled ureter segment without the intra-abdominal pressure (issue 6; README "The segment:
+# buckling, the intra-abdominal pressure and a snap"):
 # the first 3 cm of the default ureter (straight for 1.5 cm, then curving 0.04 cm by 3 cm), the
 # nonlinear wall, contraction A (Table 6.1's 1200 dyn, time window, 3.5 cm/s from 0.4 cm) and
 # 71 Ba between the lumen's openings (0.4 mmHg over the whole ureter, scaled to this segment's
