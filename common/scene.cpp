@@ -432,13 +432,13 @@ void apply_resolution(YAML::Node& doc, const std::vector<std::string>& overrides
   const YAML::Node presets = doc["resolutions"];
   if (!presets.IsDefined()) {
     UROSIM_CHECK(!doc["resolution"].IsDefined(),
-                 "resolution: this scene names no resolutions "
-                 "(a resolutions: map of presets) to choose from");
+                 "resolution: this scene names no resolutions (a resolutions: map of "
+                 "presets) to choose from");
     return;
   }
   UROSIM_CHECK(presets.IsMap(),
-               "resolutions: expected a map of named resolutions, each a map "
-               "of key.path: value, got ",
+               "resolutions: expected a map of named resolutions, each a map of "
+               "key.path: value, got ",
                describe(presets));
   std::vector<std::string> names;
   for (const auto& kv : presets) {
@@ -447,16 +447,13 @@ void apply_resolution(YAML::Node& doc, const std::vector<std::string>& overrides
                  ": expected a map of key.path: value, got ", describe(kv.second));
   }
   const YAML::Node chosen = doc["resolution"];
-  UROSIM_CHECK(chosen.IsDefined() && chosen.IsScalar(),
-               "resolution: a scene with resolutions: "
-               "names the one it runs; accepted: ",
-               join(names, ", "));
+  UROSIM_CHECK(
+      chosen.IsDefined() && chosen.IsScalar(),
+      "resolution: a scene with resolutions: names the one it runs; accepted: ", join(names, ", "));
   const std::string name = chosen.Scalar();
   const YAML::Node preset = presets[name];
   UROSIM_CHECK(preset.IsDefined(), "resolution: '", name,
-               "' is not one of the scene's "
-               "resolutions; accepted: ",
-               join(names, ", "));
+               "' is not one of the scene's resolutions; accepted: ", join(names, ", "));
   std::vector<std::string> entries;
   for (const auto& kv : preset) {
     YAML::Emitter value;
