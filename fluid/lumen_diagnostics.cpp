@@ -76,20 +76,18 @@ class WallLumen final : public LumenGeometry {
     x = line_;
     axial = line_axial_;
   }
-  std::optional<LumenPlace> place(const std::array<double, 3>& x, double t) const override {
+  std::optional<LumenPlace> place(const std::array<double, 3>& x, double t,
+                                  double inset) const override {
     if (w_.shape().kind == Kind::kUreter) {
       const auto s = w_.shape().lumen->arc_length_of(x);
       if (!s) return std::nullopt;
       const Eigen::Vector3d tangent = w_.shape().lumen->line().tangent(*s);
-      return LumenPlace{*s, {tangent[0], tangent[1], tangent[2]}};
+      return LumenPlace{*s, {tangent[0], tangent[1], tangent[2]}, w_.in_lumen(x, t, -inset)};
     }
     if (!w_.in_lumen(x, t)) return std::nullopt;
-    LumenPlace p{x[w_.along()], {0, 0, 0}};
+    LumenPlace p{x[w_.along()], {0, 0, 0}, w_.in_lumen(x, t, -inset)};
     p.tangent[w_.along()] = 1;
     return p;
-  }
-  bool in_core(const std::array<double, 3>& x, double t, double inset) const override {
-    return w_.in_lumen(x, t, -inset);
   }
   bool moves() const override { return w_.moves(); }
   int along() const override { return w_.shape().kind == Kind::kUreter ? -1 : w_.along(); }
@@ -149,8 +147,8 @@ std::vector<LumenDiagnostics::LumenCell> LumenDiagnostics::lumen_cells(const Nav
   for (std::size_t q = 0; q < p.size(); ++q)
     for_each_cell(p[q].box(), [&](int i, int j, int k) {
       const std::array<double, 3> x{g.centre(0, i), g.centre(1, j), g.centre(2, k)};
-      if (const auto at = lumen_->place(x, t))
-        cells.push_back({static_cast<int>(q), {i, j, k}, *at, lumen_->in_core(x, t, band_)});
+      if (const auto at = lumen_->place(x, t, band_))
+        cells.push_back({static_cast<int>(q), {i, j, k}, *at});
     });
   return cells;
 }
@@ -237,8 +235,8 @@ LumenFigures LumenDiagnostics::measure(NavierStokes& ns) {
       if (ua < 0) sums[3 * s + 2] -= w * ua * volume;
     }
     reflux[2] += volume;
-    reflux[3] += cell.core ? volume : 0.0;
-    if (ua < 0 && cell.core) {
+    reflux[3] += at->core ? volume : 0.0;
+    if (ua < 0 && at->core) {
       reflux[0] += volume;
       reflux[1] += at->axial * volume;
       back_speed = std::max(back_speed, -ua);

@@ -92,8 +92,7 @@ class LumenDiagnostics {
   struct LumenCell {
     int patch;
     std::array<int, 3> index;
-    LumenPlace place;
-    bool core;  // beyond the kernels' reach of the wall: where backward flow counts as reflux
+    LumenPlace place;  // core: beyond the kernels' reach of the wall, where reflux counts
   };
   void init(double across);
   std::vector<LumenCell> lumen_cells(const NavierStokes& ns, double t) const;

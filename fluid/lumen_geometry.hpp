@@ -12,6 +12,7 @@ namespace urosim::fluid {
 struct LumenPlace {
   double axial = 0;                 ///< cm along the lumen's axis (arc length on a curved one)
   std::array<double, 3> tangent{};  ///< the axis's unit direction there
+  bool core = false;                ///< farther than place()'s inset from the wall
 };
 
 class LumenGeometry {
@@ -22,10 +23,10 @@ class LumenGeometry {
   /// Points on the centre line at most h apart and their axial coordinates, at time t.
   virtual void centre_line(double h, double t, std::vector<std::array<double, 3>>& x,
                            std::vector<double>& axial) const = 0;
-  /// Where x lies along the lumen, when it lies in the lumen at time t.
-  virtual std::optional<LumenPlace> place(const std::array<double, 3>& x, double t) const = 0;
-  /// x lies in the lumen shrunk by `inset` (cm) at time t.
-  virtual bool in_core(const std::array<double, 3>& x, double t, double inset) const = 0;
+  /// Where x lies along the lumen, when it lies in the lumen at time t, and whether in the
+  /// lumen shrunk by `inset` (cm) too: one search answers both.
+  virtual std::optional<LumenPlace> place(const std::array<double, 3>& x, double t,
+                                          double inset) const = 0;
   virtual bool moves() const = 0;
   /// The grid direction of a straight axis, or -1 for a curved one.
   virtual int along() const = 0;

@@ -134,17 +134,14 @@ void SolidLumen::centre_line(double h, double, std::vector<std::array<double, 3>
   }
 }
 
-std::optional<LumenPlace> SolidLumen::place(const std::array<double, 3>& x, double) const {
+std::optional<LumenPlace> SolidLumen::place(const std::array<double, 3>& x, double,
+                                            double inset) const {
   const auto hit = locate({x[0], x[1], x[2]});
   if (!hit || hit->inset <= 0) return std::nullopt;
   const Eigen::Vector3d n = (centre_[hit->gap + 1] - centre_[hit->gap]).normalized();
   return LumenPlace{(1 - hit->tau) * arc_[hit->gap] + hit->tau * arc_[hit->gap + 1],
-                    {n[0], n[1], n[2]}};
-}
-
-bool SolidLumen::in_core(const std::array<double, 3>& x, double, double inset) const {
-  const auto hit = locate({x[0], x[1], x[2]});
-  return hit && hit->inset > inset;
+                    {n[0], n[1], n[2]},
+                    hit->inset > inset};
 }
 
 }  // namespace urosim::fluid

@@ -33,8 +33,8 @@ class SolidLumen final : public LumenGeometry {
   std::array<double, 2> range() const override { return {arc_.front(), arc_.back()}; }
   void centre_line(double h, double t, std::vector<std::array<double, 3>>& x,
                    std::vector<double>& axial) const override;
-  std::optional<LumenPlace> place(const std::array<double, 3>& x, double t) const override;
-  bool in_core(const std::array<double, 3>& x, double t, double inset) const override;
+  std::optional<LumenPlace> place(const std::array<double, 3>& x, double t,
+                                  double inset) const override;
   bool moves() const override { return true; }
   int along() const override { return -1; }
 

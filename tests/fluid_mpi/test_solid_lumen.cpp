@@ -71,17 +71,17 @@ TEST(SolidLumen, PlaceIsTheArcLengthInsideTheBlendedSection) {
   SolidLumen lumen(o);
   EXPECT_DOUBLE_EQ(lumen.range()[0], 2.0);
   EXPECT_DOUBLE_EQ(lumen.range()[1], 3.0);
-  const auto p = lumen.place({0.05, 0.0, 0.3}, 0);
+  const auto p = lumen.place({0.05, 0.0, 0.3}, 0, 0);
   ASSERT_TRUE(p);
   EXPECT_NEAR(p->axial, 2.3, 1e-12);
   EXPECT_NEAR(p->tangent[2], 1.0, 1e-12);
-  EXPECT_TRUE(lumen.place({0.0, 0.099, 0.7}, 0));
-  EXPECT_FALSE(lumen.place({0.0, 0.101, 0.7}, 0));  // outside the wall
-  EXPECT_FALSE(lumen.place({0.0, 0.0, -0.01}, 0));  // before the first ring
-  EXPECT_FALSE(lumen.place({0.0, 0.0, 1.01}, 0));   // past the last
+  EXPECT_TRUE(lumen.place({0.0, 0.099, 0.7}, 0, 0));
+  EXPECT_FALSE(lumen.place({0.0, 0.101, 0.7}, 0, 0));  // outside the wall
+  EXPECT_FALSE(lumen.place({0.0, 0.0, -0.01}, 0, 0));  // before the first ring
+  EXPECT_FALSE(lumen.place({0.0, 0.0, 1.01}, 0, 0));   // past the last
   // The core: farther than the inset from the polygon (the 32-gon's inradius 0.0995 cm).
-  EXPECT_TRUE(lumen.in_core({0.069, 0.0, 0.5}, 0, 0.03));
-  EXPECT_FALSE(lumen.in_core({0.071, 0.0, 0.5}, 0, 0.03));
+  EXPECT_TRUE(lumen.place({0.069, 0.0, 0.5}, 0, 0.03)->core);
+  EXPECT_FALSE(lumen.place({0.071, 0.0, 0.5}, 0, 0.03)->core);
 }
 
 TEST(SolidLumen, FollowsTheRingsAsTheyMove) {
@@ -93,12 +93,12 @@ TEST(SolidLumen, FollowsTheRingsAsTheyMove) {
   for (std::size_t i = 1; i < x.size(); i += 3)
     x[i] += 0.3;
   lumen.update(x);
-  EXPECT_FALSE(lumen.place({0.0, 0.0, 0.5}, 0));  // where the tube was
-  EXPECT_TRUE(lumen.place({0.0, 0.3, 0.5}, 0));
-  EXPECT_FALSE(lumen.place({0.02, 0.3, 0.5}, 0));  // the closed section: radius 0.01
+  EXPECT_FALSE(lumen.place({0.0, 0.0, 0.5}, 0, 0));  // where the tube was
+  EXPECT_TRUE(lumen.place({0.0, 0.3, 0.5}, 0, 0));
+  EXPECT_FALSE(lumen.place({0.02, 0.3, 0.5}, 0, 0));  // the closed section: radius 0.01
   // Halfway to the open ring the blended radius is 0.055.
-  EXPECT_TRUE(lumen.place({0.05, 0.3, 0.375}, 0));
-  EXPECT_FALSE(lumen.place({0.06, 0.3, 0.375}, 0));
+  EXPECT_TRUE(lumen.place({0.05, 0.3, 0.375}, 0, 0));
+  EXPECT_FALSE(lumen.place({0.06, 0.3, 0.375}, 0, 0));
   // The volume the cells of a fine grid count is the blended sections' (frustums between the
   // polygons), within the grid's resolution.
   const double h = 0.004;
@@ -106,7 +106,7 @@ TEST(SolidLumen, FollowsTheRingsAsTheyMove) {
   for (double z = h / 2; z < 1; z += h)
     for (double yy = 0.3 - 0.1 + h / 2; yy < 0.4; yy += h)
       for (double xx = -0.1 + h / 2; xx < 0.1; xx += h)
-        if (lumen.place({xx, yy, z}, 0)) counted += h * h * h;
+        if (lumen.place({xx, yy, z}, 0, 0)) counted += h * h * h;
   const double polygon = 16 * std::sin(2 * std::numbers::pi / 32) * 0.01;  // the 32-gon's area
   // Between rings of radii a and b the blended section's area is a quadratic in the fraction:
   // the mean of a^2, ab, b^2 over 3, times the polygon's at radius 1, per unit length.
