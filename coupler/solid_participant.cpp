@@ -121,6 +121,7 @@ bool SolidParticipant::advance(const std::vector<double>& x_end, const std::vect
     history_.begin_window(f_end_);  // F_n+1 starts the next window
     ++stats_.windows;
     stats_.max_iterations = std::max(stats_.max_iterations, iteration_);
+    stats_.last_iterations = iteration_;
     iteration_ = 0;
     if (aitken_) aitken_->begin_window();
     if (quasi_newton_) quasi_newton_->begin_window();
@@ -156,7 +157,9 @@ bool SolidParticipant::advance(const std::vector<double>& x_end, const std::vect
                            " of the wall's motion since t_0 (tolerance ", options_.tolerance,
                            "): the implicit iterations diverged; raise coupling.max_iterations or ",
                            "lower coupling.relaxation or time.fluid_dt"));
-      if (residual >= options_.tolerance) ++stats_.capped;
+      stats_.last_capped = residual >= options_.tolerance;
+      if (stats_.last_capped) ++stats_.capped;
+      stats_.last_residual = residual;
       stats_.max_residual = std::max(stats_.max_residual, residual);
       // The fluid's last step (for X~) stands: the next message says so.
       return finish_window();

@@ -34,6 +34,11 @@ struct WindowStats {
   long capped = 0;             ///< implicit windows that stopped at max_iterations
   double max_residual = 0;     ///< implicit: the largest |G(X~) - X~| / scale a window ended at
   double spread_mismatch = 0;  ///< max over windows of |sum F - total the fluid spread| / |.|
+  // The window accepted last: its fluid steps, the residual it ended at (implicit; 0 explicit)
+  // and whether it stopped at the cap (coupling.csv's row).
+  int last_iterations = 0;
+  double last_residual = 0;
+  bool last_capped = false;
 };
 
 class SolidParticipant {

@@ -15,6 +15,7 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <span>
 
 #include "common/cli.hpp"
 #include "common/error.hpp"
@@ -301,6 +302,12 @@ int run(const Args& args, Summary& summary, fs::path& out, const coupler::Partne
   } else if (partner) {
     Progress progress(setup.end_time, "t");
     CoupledMarchFigures figures;
+    // Each accepted window's fluid steps (and, implicit, the residual it ended at): where a
+    // run's interface iterations go. Renamed complete at the end, as rings.csv is.
+    const bool implicit = coupling->scheme == coupler::Scheme::kImplicit;
+    std::vector<std::string> window_columns{"time_s", "window", "fluid_steps"};
+    if (implicit) window_columns.insert(window_columns.end(), {"residual", "capped"});
+    CsvWriter window_csv(out / "coupling.part.csv", window_columns);
     try {
       // What the fluid measures the lumen by: its node grid and the contractions' fronts.
       const auto lumen_state = [&](const std::vector<double>& x, double t) {
@@ -317,6 +324,11 @@ int run(const Args& args, Summary& summary, fs::path& out, const coupler::Partne
           setup.relaxation.ramp,
           [&](const SolidSolver& s) {
             record(s);
+            const coupler::WindowStats& w = participant->stats();
+            const double row[] = {s.state().time, static_cast<double>(w.windows - 1),
+                                  static_cast<double>(w.last_iterations), w.last_residual,
+                                  w.last_capped ? 1.0 : 0.0};
+            window_csv.row(std::span<const double>(row, window_columns.size()));
             progress.update(s.state().time, s.state().step);
           },
           lumen_state);
@@ -328,6 +340,8 @@ int run(const Args& args, Summary& summary, fs::path& out, const coupler::Partne
                          "coupling.scheme: implicit"));
     }
     progress.finish(solver.state().time, solver.state().step);
+    fs::rename(out / "coupling.part.csv", out / "coupling.csv");
+    summary.set("files", "coupling", std::string("coupling.csv"));
     summary.set("solve", "mode", std::string("dynamic"));
     report_coupling(*coupling, *clock, participant->stats(), figures, summary);
   } else {

@@ -53,6 +53,21 @@ for key in substep_force_mismatch window_impulse_mismatch spread_force_mismatch;
   if "$py" -c "import sys; sys.exit(0 if float('$v') < 1e-10 else 1)" 2>/dev/null; then
     ok "conservation $key = $v (< 1e-10)"; else fail "conservation $key = $v"; fi
 done
+# coupling.csv: a row per accepted window, which add up to the summary's figures.
+if "$py" - "$work/a" <<'PYEOF'
+import csv, sys, yaml
+d = yaml.safe_load(open(sys.argv[1] + "/summary.yaml"))["coupling"]
+rows = list(csv.DictReader(open(sys.argv[1] + "/coupling.csv")))
+steps = sum(int(float(r["fluid_steps"])) for r in rows)
+capped = sum(int(float(r["capped"])) for r in rows)
+worst = max(float(r["residual"]) for r in rows)
+print(f"coupling.csv: {len(rows)} windows, {steps} fluid steps, {capped} capped, worst {worst}")
+sys.exit(0 if len(rows) == d["windows"] and steps == d["fluid_steps"] and
+         capped == d["windows_at_iteration_cap"] and
+         abs(worst - d["residual_max"]) <= 1e-12 * d["residual_max"] and
+         [int(float(r["window"])) for r in rows] == list(range(len(rows))) else 1)
+PYEOF
+then ok "coupling.csv adds up to the summary's coupling figures"; else fail "coupling.csv"; fi
 w=$(value "$s" coupling.windows) n=$(value "$s" coupling.solid_substeps) st=$(value "$s" steps.solid)
 if [[ $w == 5 && $n == 30 && $st == 30 ]]; then ok "6 substeps x 5 windows = 30 solid steps";
 else fail "substeps: windows $w, substeps $n, solid steps $st"; fi
