@@ -16,25 +16,12 @@ Writes, from what the run left:
 Exit status 0 when at least one plot was written, 2 when none of the files is there, 3 when
 matplotlib is not available.
 """
-import csv
 import pathlib
 import sys
 
+from plot_support import pyplot, read_columns, save
+
 THESIS_TIMES = (0.3, 0.6, 1.0)  # s: Figs 6.4-6.5
-
-
-def read(path):
-    if not path.is_file():
-        return None
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    if len(rows) < 2:
-        return None
-    cols = {name: [] for name in rows[0]}
-    for row in rows[1:]:
-        for name, value in zip(rows[0], row):
-            cols[name].append(float(value))
-    return cols
 
 
 def lumen_vs_time(plt, lumen, png):
@@ -54,9 +41,7 @@ def lumen_vs_time(plt, lumen, png):
     ax[2].set_ylabel("reflux volume (cm3)")
     ax[2].set_xlabel("t (s)")
     ax[2].legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(png, dpi=120)
-    plt.close(fig)
+    save(plt, fig, png)
 
 
 def shear_along(plt, wss, png):
@@ -74,9 +59,7 @@ def shear_along(plt, wss, png):
     ax.set_xlabel("arc length (cm)")
     ax.set_ylabel("largest wall shear stress (dyn/cm2)")
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(png, dpi=120)
-    plt.close(fig)
+    save(plt, fig, png)
 
 
 def sections(plt, sec, png):
@@ -88,9 +71,7 @@ def sections(plt, sec, png):
     ax[1].set_ylabel("cm3/s")
     ax[1].set_xlabel("arc length (cm)")
     ax[1].legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(png, dpi=120)
-    plt.close(fig)
+    save(plt, fig, png)
 
 
 def main():
@@ -103,15 +84,12 @@ def main():
         "wall_shear_stress.csv": ("wall_shear_stress.png", shear_along),
         "lumen_sections.csv": ("lumen_sections.png", sections),
     }
-    data = {name: read(out / name) for name in inputs}
+    data = {name: read_columns(out / name) for name in inputs}
     if not any(data.values()):
         print(f"plot_coupled: none of {', '.join(inputs)} in {out}", file=sys.stderr)
         return 2
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
+    plt = pyplot()
+    if plt is None:
         print("plot_coupled: matplotlib is not available (./run setup installs it)", file=sys.stderr)
         return 3
     for name, (png, plot) in inputs.items():

@@ -9,26 +9,14 @@ clinical ranges the thesis quotes (../shared/reference/clinical.csv): resting pr
 and peak pressure 20-40 mmHg (Kiil, thesis 1.5.4 and 5.2). Exit status 0 on success, 2 for a
 missing or empty probes.csv, 3 when matplotlib is not available.
 """
-import csv
 import pathlib
 import sys
+
+from plot_support import pyplot, read_columns, save
 
 RESTING_MMHG = (1.0, 6.0)  # Kiil; thesis 1.5.4, 5.2
 PEAK_MMHG = (20.0, 40.0)   # Kiil; thesis 1.5.4, 5.2
 CLOSED_FRACTION = 0.06     # 0.12 of 2 mm^2 (thesis 1.5.2)
-
-
-def read_columns(path):
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    if len(rows) < 2:
-        return None
-    header = rows[0]
-    columns = {name: [] for name in header}
-    for row in rows[1:]:
-        for name, value in zip(header, row):
-            columns[name].append(float(value))
-    return columns
 
 
 def probe_names(columns):
@@ -41,15 +29,12 @@ def main(argv):
         print(__doc__, file=sys.stderr)
         return 2
     out = pathlib.Path(argv[1])
-    columns = read_columns(out / "probes.csv") if (out / "probes.csv").exists() else None
+    columns = read_columns(out / "probes.csv")
     if not columns:
         print(f"plot_pressure: no samples in {out / 'probes.csv'}", file=sys.stderr)
         return 2
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
+    plt = pyplot()
+    if plt is None:
         print("plot_pressure: matplotlib is not available", file=sys.stderr)
         return 3
     t = columns["time_s"]
@@ -70,9 +55,7 @@ def main(argv):
     ax.set_title("Contact pressure at the probes (thesis Fig 5.6)")
     ax.grid(alpha=0.3)
     ax.legend(loc="upper right", fontsize=8)
-    fig.tight_layout()
-    fig.savefig(out / "pressure_vs_time.png", dpi=120)
-    plt.close(fig)
+    save(plt, fig, out / "pressure_vs_time.png")
 
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
     for i, name in enumerate(names):
@@ -86,9 +69,7 @@ def main(argv):
     for a in (top, bottom):
         a.grid(alpha=0.3)
         a.legend(loc="best", fontsize=8)
-    fig.tight_layout()
-    fig.savefig(out / "probe_ring_vs_time.png", dpi=120)
-    plt.close(fig)
+    save(plt, fig, out / "probe_ring_vs_time.png")
     return 0
 
 

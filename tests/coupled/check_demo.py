@@ -9,6 +9,8 @@ import sys
 
 import yaml
 
+from coupled_checks import report
+
 out = sys.argv[1]
 s = yaml.safe_load(open(out + '/summary.yaml'))
 c, r = s['coupling'], s['results']
@@ -47,10 +49,4 @@ checks = [
     ('substep_force_mismatch', s['conservation']['substep_force_mismatch'],
      s['conservation']['substep_force_mismatch'] < 1e-10),
 ]
-failed = 0
-for name, value, ok in checks:
-    print('%-36s %-24s %s' % (name, value, 'ok' if ok else 'FAILED'))
-    failed += not ok
-print('iterations a window: mean %.1f, max %d; wall %.0f s'
-      % (c['iterations_mean'], c['iterations_max'], s['wall_seconds']))
-sys.exit(1 if failed else 0)
+sys.exit(report(checks, s, 36))

@@ -6,6 +6,8 @@ import sys
 
 import yaml
 
+from coupled_checks import report
+
 s = yaml.safe_load(open(sys.argv[1] + '/summary.yaml'))
 c, r = s['coupling'], s['results']
 checks = [
@@ -26,10 +28,4 @@ checks = [
     ('slip_at_end / max_velocity', c['slip_at_end'] / r['max_velocity'],
      c['slip_at_end'] < 0.05 * r['max_velocity']),
 ]
-failed = 0
-for name, value, ok in checks:
-    print('%-28s %-24s %s' % (name, value, 'ok' if ok else 'FAILED'))
-    failed += not ok
-print('iterations a window: mean %.1f, max %d; wall %.0f s'
-      % (c['iterations_mean'], c['iterations_max'], s['wall_seconds']))
-sys.exit(1 if failed else 0)
+sys.exit(report(checks, s, 28))
