@@ -98,22 +98,23 @@ std::optional<SolidLumen::Hit> SolidLumen::locate(const Eigen::Vector3d& x) cons
   };
   const Eigen::Vector3d p0 = node(0) - c;
   const Eigen::Vector3d e1 = (p0 - p0.dot(n) * n).normalized(), e2 = n.cross(e1);
-  const Eigen::Vector2d q((x - c).dot(e1), (x - c).dot(e2));
-  std::vector<Eigen::Vector2d> polygon(columns_);
-  for (int j = 0; j < columns_; ++j) {
-    const Eigen::Vector3d d = node(j) - c;
-    polygon[j] = {d.dot(e1), d.dot(e2)};
-  }
+  const auto in_plane = [&](const Eigen::Vector3d& p) {
+    return Eigen::Vector2d((p - c).dot(e1), (p - c).dot(e2));
+  };
+  const Eigen::Vector2d q = in_plane(x);
   bool inside = false;  // crossings of a ray along +e1
   double edge = std::numeric_limits<double>::infinity();
-  for (int j = 0, k = columns_ - 1; j < columns_; k = j++) {
-    const Eigen::Vector2d &a = polygon[j], &b = polygon[k];
+  // The blended polygon's edges (node j, the one before it), each node projected once.
+  Eigen::Vector2d b = in_plane(node(columns_ - 1));
+  for (int j = 0; j < columns_; ++j) {
+    const Eigen::Vector2d a = in_plane(node(j));
     if ((a.y() > q.y()) != (b.y() > q.y()) &&
         q.x() < a.x() + (q.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()))
       inside = !inside;
     const Eigen::Vector2d ab = b - a;
     const double s = std::clamp((q - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
     edge = std::min(edge, (q - a - s * ab).norm());
+    b = a;
   }
   return Hit{gap, tau, inside ? edge : -edge};
 }
