@@ -20,6 +20,10 @@ CouplingOptions read_coupling(const Node& root) {
     UROSIM_CHECK(!c->has(key) || o.scheme == scheme, c->path_of(key), ": applies to scheme ", name,
                  " only");
   };
+  only("robin", Scheme::kExplicit, "explicit");
+  o.robin = c->quantity("robin", Dim::none, 0.0);
+  UROSIM_CHECK(o.robin >= 0, c->path_of("robin"), ": ", o.robin,
+               "; accepted: 0 (the wall's velocity) or a factor > 0 on the wall's mass (Robin)");
   only("extrapolation", Scheme::kExplicit, "explicit");
   for (const char* key : {"tolerance", "max_iterations", "relaxation", "acceleration", "reuse"})
     only(key, Scheme::kImplicit, "implicit");

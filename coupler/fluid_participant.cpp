@@ -37,10 +37,12 @@ WindowAction FluidParticipant::receive(std::vector<RoutedPoint>& points) {
 }
 
 void FluidParticipant::send_forces(const std::vector<std::array<double, 3>>& on_wall,
-                                   const std::array<double, 3>& spread) {
+                                   const std::array<double, 3>& spread,
+                                   const std::vector<std::array<double, 3>>* raw) {
   double total[3] = {-spread[0], -spread[1], -spread[2]};  // on the wall
   MPI_Bcast(total, 3, MPI_DOUBLE, partner_.broadcast_root(), partner_.inter());
   router_.send_forces(on_wall);
+  if (raw) router_.send_forces(*raw);
 }
 
 }  // namespace urosim::coupler

@@ -30,8 +30,11 @@ class FluidParticipant {
   /// Collective: each received point's force on the wall (dyn), in receive()'s order. `spread`:
   /// the total force the fluid's forcing put on the fluid in the step (dyn, over all ranks); it
   /// goes first, so the solid checks that what arrives is what the fluid felt, reversed.
+  /// `raw` (the Robin coupling only, on every rank or none): the forcing's own values on the
+  /// wall, unfiltered, which the solid carries back as the next step's start and reference.
   void send_forces(const std::vector<std::array<double, 3>>& on_wall,
-                   const std::array<double, 3>& spread);
+                   const std::array<double, 3>& spread,
+                   const std::vector<std::array<double, 3>>* raw = nullptr);
 
  private:
   const Partner& partner_;

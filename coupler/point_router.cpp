@@ -10,7 +10,7 @@ namespace urosim::coupler {
 namespace {
 
 constexpr int kTag = 5302;
-constexpr int kPointValues = 11;  // id, x, v, area, f: ids stay exact as doubles below 2^53
+constexpr int kPointValues = 15;  // id, x, v, area, f, mass, f_ref: ids exact below 2^53
 constexpr int kOutside = -1;      // a count that says a solid point lies outside the fluid
 
 int local_rank(const Partner& p) {
@@ -122,8 +122,9 @@ void PointRouter::send_points(const Ownership& fluid, const std::vector<RoutedPo
   send.reserve(points.size() * kPointValues);
   for (const std::size_t k : order_) {
     const RoutedPoint& p = points[k];
-    send.insert(send.end(), {static_cast<double>(p.id), p.x[0], p.x[1], p.x[2], p.v[0], p.v[1],
-                             p.v[2], p.area, p.f[0], p.f[1], p.f[2]});
+    send.insert(send.end(),
+                {static_cast<double>(p.id), p.x[0], p.x[1], p.x[2], p.v[0], p.v[1], p.v[2], p.area,
+                 p.f[0], p.f[1], p.f[2], p.mass, p.f_ref[0], p.f_ref[1], p.f_ref[2]});
   }
   swap(partner_, send, counts_, none, kPointValues);
 }
@@ -141,8 +142,10 @@ std::vector<RoutedPoint> PointRouter::receive_points() {
   std::vector<RoutedPoint> points(got.size() / kPointValues);
   for (std::size_t k = 0; k < points.size(); ++k) {
     const double* v = &got[k * kPointValues];
-    points[k] = {
-        static_cast<long>(v[0]), {v[1], v[2], v[3]}, {v[4], v[5], v[6]}, v[7], {v[8], v[9], v[10]}};
+    points[k] = {static_cast<long>(v[0]), {v[1], v[2], v[3]},
+                 {v[4], v[5], v[6]},      v[7],
+                 {v[8], v[9], v[10]},     v[11],
+                 {v[12], v[13], v[14]}};
   }
   order_.resize(points.size());
   std::iota(order_.begin(), order_.end(), 0);

@@ -20,6 +20,10 @@ struct RoutedPoint {
   /// loop's start, carried by the solid so it follows the point across fluid ranks and back to
   /// a window's start when the implicit scheme repeats it.
   std::array<double, 3> f{};
+  /// The Robin coupling (coupling.robin): the wall's mass at this point (g; 0: the plain
+  /// condition) and the force on the wall its velocity v was computed under at t_n+1 (dyn).
+  double mass = 0;
+  std::array<double, 3> f_ref{};
 };
 
 /// Fluid side, collective over both programs: the fluid's leader sends `ownership`.

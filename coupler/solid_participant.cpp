@@ -76,7 +76,13 @@ void SolidParticipant::send(WindowAction action, const std::vector<double>& y) {
       // Every iteration of a window starts the fluid's forcing from F_n, so what comes back
       // depends on X~ alone, not on the iterations before it.
       q.f[d] = f_start_[3 * p + d];
+      // Robin: the forcing starts where it ended, unfiltered, and that is the force the
+      // wall's velocity was computed under (filtered, it lacks the pattern the kernels do not
+      // see, which the forcing would build again each step at the Robin condition's cost: a
+      // leak through the wall).
+      if (!masses_.empty()) q.f[d] = q.f_ref[d] = f_raw_[3 * p + d];
     }
+    if (!masses_.empty()) q.mass = options_.robin * masses_[p];
   }
   router_.send_points(*ownership_, points);
   if (request_.lumen_each_window) send_lumen_state(partner_, lumen_);
@@ -94,6 +100,12 @@ void SolidParticipant::receive() {
       sum[d] += forces[p][d];
       largest = std::max(largest, std::abs(forces[p][d]));
     }
+  if (!masses_.empty()) {
+    const auto raw = router_.receive_forces();
+    for (std::size_t p = 0; p < raw.size(); ++p)
+      for (int d = 0; d < 3; ++d)
+        f_raw_[3 * p + d] = raw[p][d];
+  }
   double all[3] = {0, 0, 0};
   MPI_Allreduce(sum, all, 3, MPI_DOUBLE, MPI_SUM, partner_.local());
   largest = max_all(largest, partner_.local());
@@ -177,6 +189,18 @@ bool SolidParticipant::advance(const std::vector<double>& x_end, const std::vect
   history_.set_estimate(f_end_);
   ++iteration_;
   return false;
+}
+
+void SolidParticipant::set_point_masses(std::vector<double> masses) {
+  UROSIM_CHECK(options_.scheme == Scheme::kExplicit, "coupler: the Robin condition is the ",
+               "explicit scheme's");
+  UROSIM_CHECK(masses.size() == ids_.size(), "coupler: ", masses.size(), " point masses for ",
+               ids_.size(), " points");
+  for (std::size_t p = 0; p < masses.size(); ++p)
+    UROSIM_CHECK(masses[p] > 0, "coupler: IB point ", ids_[p], " has mass ", masses[p],
+                 " g; the Robin coupling needs every point's > 0");
+  masses_ = std::move(masses);
+  f_raw_.assign(3 * masses_.size(), 0.0);
 }
 
 void SolidParticipant::finalize() {

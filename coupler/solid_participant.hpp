@@ -56,6 +56,8 @@ class SolidParticipant {
   /// `x` is 3 per point (cm).
   void initialize(std::vector<long> ids, std::vector<double> areas, const std::vector<double>& x,
                   LumenOutline outline);
+  /// Under coupling.robin: the wall's mass at each point (g), sent with every exchange.
+  void set_point_masses(std::vector<double> masses);
   /// The window's force on the wall at the points (3 per point, dyn): FluidLoad samples it.
   const ForceHistory& history() const { return history_; }
   /// The window under way (0 first).
@@ -87,6 +89,8 @@ class SolidParticipant {
   std::optional<QuasiNewton> quasi_newton_;
   std::vector<long> ids_;
   std::vector<double> areas_;
+  std::vector<double> masses_;           // per point (g), Robin only
+  std::vector<double> f_raw_;            // Robin: the fluid's unfiltered forcing at the points
   std::vector<double> x_ref_;            // X at t_0
   std::vector<double> estimate_;         // the fluid's current (X~, V~ dt)
   std::vector<double> f_start_, f_end_;  // the fluid's force at t_n and its latest at t_n+1

@@ -16,8 +16,9 @@ namespace urosim::fluid {
 class CoupledWall {
  public:
   /// The fields of ns need delta_ghosts(options.kernel) ghost layers.
+  /// `robin`: the solid sends each point's mass (coupling.robin) and gets the raw forcing back.
   CoupledWall(NavierStokes& ns, IbOptions options, coupler::FluidParticipant& participant,
-              bool implicit);
+              bool implicit, bool robin = false);
   /// Collective: the solid's word; for a step or a repeat, the points placed (the state at the
   /// window's start saved, implicit, or restored for a repeat).
   coupler::WindowAction receive();
@@ -30,6 +31,9 @@ class CoupledWall {
   double max_slip();
   const ImmersedBoundary& ib() const { return ib_; }
   long repeats() const { return repeats_; }
+  /// Robin: the smallest (m / a) h / (mu dt) over the points where the wall moves, its mass per
+  /// area over the step against the fluid's viscous impedance mu / h (0 before the first step).
+  double robin_number() const { return robin_number_; }
   /// The last step's point forces (cm/s2) as the fluid feels them, I(D F) / I(D 1) (see
   /// ImmersedWalls::felt_forces), shifted uniformly so their total is the spread total. Collective.
   std::vector<std::array<double, 3>> felt_forces() const;
@@ -38,10 +42,12 @@ class CoupledWall {
   NavierStokes& ns_;
   ImmersedBoundary ib_;
   coupler::FluidParticipant& participant_;
-  bool implicit_;
+  bool implicit_, robin_;
   FlowState saved_;
   std::vector<double> area_;  // per point this rank holds (cm2)
   long repeats_ = 0;
+  double mass_per_area_ = 0;  // Robin: the smallest over this rank's moving points (g/cm2)
+  double robin_number_ = 0;
 };
 
 }  // namespace urosim::fluid

@@ -81,10 +81,24 @@ void ImmersedBoundary::set_points(std::vector<IbPoint> points, std::vector<long>
     stencils_ = transfer_.stencils(points_);
   }
   velocity_ = std::move(velocity);
+  give_.clear();
+  reference_.clear();
   respread_ = true;
   interpolated_.resize(points_.size());
   gradient_.resize(points_.size());
   update_.resize(points_.size());
+}
+
+void ImmersedBoundary::set_robin(std::vector<double> give,
+                                 std::vector<std::array<double, 3>> reference) {
+  UROSIM_CHECK(give.size() == reference.size() && (give.empty() || give.size() == points_.size()),
+               "immersed boundary: Robin values for ", give.size(), " and ", reference.size(),
+               " of ", points_.size(), " points");
+  UROSIM_CHECK(give.empty() || options_.method == IbMethod::kConjugateGradient,
+               "immersed boundary: the Robin condition (coupling.robin) needs "
+               "immersed_boundary.method: conjugate_gradient");
+  give_ = std::move(give);
+  reference_ = std::move(reference);
 }
 
 void ImmersedBoundary::set_body_forcing(const std::array<PatchField, 3>* f) {
@@ -210,9 +224,15 @@ void ImmersedBoundary::krylov_step(double dt, double speed, IbStepResult& result
   };
   std::vector<double> base, b(3 * n), x(3 * n, 0.0), applied(3 * n, 0.0), now;
   corrected(base);
+  // Robin: the target gives way by dt give (F - reference), F = force_ + x.
+  const auto target = [&](std::size_t p, int d, double x_pd) {
+    return give_.empty()
+               ? velocity_[p][d]
+               : velocity_[p][d] - dt * give_[p] * (force_[p][d] + x_pd - reference_[p][d]);
+  };
   for (std::size_t p = 0; p < n; ++p)
     for (int d = 0; d < 3; ++d)
-      b[3 * p + d] = velocity_[p][d] - base[3 * p + d];
+      b[3 * p + d] = target(p, d, 0.0) - base[3 * p + d];
   // Moves u from u* + dt D(applied) to u* + dt D(to).
   const auto move_to = [&](const std::vector<double>& to) {
     for (std::size_t p = 0; p < n; ++p)
@@ -226,6 +246,9 @@ void ImmersedBoundary::krylov_step(double dt, double speed, IbStepResult& result
     corrected(now);
     for (std::size_t i = 0; i < out.size(); ++i)
       out[i] = now[i] - base[i];
+    for (std::size_t p = 0; p < give_.size(); ++p)
+      for (int d = 0; d < 3; ++d)
+        out[3 * p + d] += dt * give_[p] * v[3 * p + d];
   };
   std::vector<double> weights(n);
   double total_weight = 0;
@@ -250,8 +273,8 @@ void ImmersedBoundary::krylov_step(double dt, double speed, IbStepResult& result
   double slip = 0;
   for (std::size_t p = 0; p < n; ++p)
     for (int d = 0; d < 3; ++d) {
+      slip = std::max(slip, std::abs(target(p, d, x[3 * p + d]) - now[3 * p + d]));
       force_[p][d] += x[3 * p + d];
-      slip = std::max(slip, std::abs(velocity_[p][d] - now[3 * p + d]));
     }
   result.slip = max_all(slip, ns_.decomposition().comm()) / speed;
   result.converged = result.change <= options_.tolerance;

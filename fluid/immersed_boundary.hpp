@@ -83,6 +83,12 @@ class ImmersedBoundary {
   void set_points(std::vector<IbPoint> points, std::vector<long> ids,
                   std::vector<std::array<double, 3>> velocity,
                   std::vector<std::array<double, 3>> forces = {});
+  /// The Robin condition (a coupled wall, coupling.robin), after set_points: at each point the
+  /// velocity the forcing meets is V - dt give (F - reference), `give` = rho W / m (the fluid's
+  /// mass at the point over the wall's) and `reference` the forcing (cm/s2) V was computed
+  /// under: the wall gives way to the force's change as its own mass would. Conjugate gradient
+  /// only; empty vectors: the plain condition.
+  void set_robin(std::vector<double> give, std::vector<std::array<double, 3>> reference);
   /// A fixed force per unit mass (cm/s2) on the faces, added to the wall's in every predict()
   /// (a lumen-only pressure gradient); nullptr for none. Kept by pointer.
   void set_body_forcing(const std::array<PatchField, 3>* f);
@@ -124,6 +130,8 @@ class ImmersedBoundary {
   bool respread_ = true;  // force_field_ is out of date with the points or the body forcing
   const std::array<PatchField, 3>* body_ = nullptr;
   std::vector<std::array<double, 3>> velocity_, force_, interpolated_, gradient_, update_;
+  std::vector<double> give_;  // Robin: rho W / m per point (empty: none)
+  std::vector<std::array<double, 3>> reference_;
   std::array<PatchField, 3> spread_;       // D of one iteration's update
   std::array<PatchField, 3> force_field_;  // D(force_) + body_: the next predict()'s forcing
   Timers timers_;

@@ -278,7 +278,8 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out,
   if (partner) {
     participant->initialize(ownership(s.grid, dec));
     coupled = std::make_unique<CoupledWall>(ns, *s.ib, *participant,
-                                            coupling->scheme == coupler::Scheme::kImplicit);
+                                            coupling->scheme == coupler::Scheme::kImplicit,
+                                            coupling->robin > 0);
   }
   const double h_min = std::min({s.grid.h(0), s.grid.h(1), s.grid.h(2)});
   // A wall may move at most one cell a step: the kernel then still overlaps its last place.
@@ -586,6 +587,7 @@ int run(const CommandLine& args, MPI_Comm comm, Summary& summary, fs::path& out,
     summary.set("cost", "coupling_fluid_steps_s", step_seconds - coupled_wait);
     summary.set("coupling", "fluid_repeats", coupled->repeats());
     summary.set("coupling", "slip_at_end", coupled->max_slip());
+    if (coupling->robin > 0) summary.set("coupling", "robin_number", coupled->robin_number());
     const auto f = coupled->force_on_wall();
     summary.result("force_on_wall_x", f[0]);
     summary.result("force_on_wall_y", f[1]);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "common/error.hpp"
 #include "common/log.hpp"
@@ -21,6 +22,33 @@ std::vector<double> point_positions(const geometry::IbPointSet& points,
       for (int d = 0; d < 3; ++d)
         out[3 * p + d] += w * x[3 * node + d];
     }
+  return out;
+}
+
+std::vector<double> point_masses(const geometry::IbPointSet& points,
+                                 const std::vector<int>& lumen_nodes, std::span<const double> mass,
+                                 std::span<const unsigned char> free) {
+  const long n = points.size();
+  std::vector<double> node_area(lumen_nodes.size(), 0.0);
+  for (long p = 0; p < n; ++p)
+    for (int i = 0; i < 4; ++i)
+      node_area[static_cast<std::size_t>(points.node[4 * p + i])] +=
+          points.weight[4 * p + i] * points.area[static_cast<std::size_t>(p)];
+  std::vector<double> out(static_cast<std::size_t>(n));
+  for (long p = 0; p < n; ++p) {
+    double compliance = 0;  // 1 / m_p
+    for (int i = 0; i < 4; ++i) {
+      const double w = points.weight[4 * p + i];
+      if (w == 0) continue;
+      const auto k = static_cast<std::size_t>(points.node[4 * p + i]);
+      const auto node = static_cast<std::size_t>(lumen_nodes[k]);
+      const double moving = (free[3 * node] + free[3 * node + 1] + free[3 * node + 2]) / 3.0;
+      compliance +=
+          w * moving * node_area[k] / (mass[node] * points.area[static_cast<std::size_t>(p)]);
+    }
+    out[static_cast<std::size_t>(p)] =
+        compliance > 0 ? 1.0 / compliance : std::numeric_limits<double>::infinity();
+  }
   return out;
 }
 
@@ -175,6 +203,7 @@ void report_coupling(const coupler::CouplingOptions& options, const coupler::Cou
   summary.set("conservation", "substep_force_mismatch", figures.substep_mismatch);
   summary.set("conservation", "window_impulse_mismatch", figures.impulse_mismatch);
   summary.set("conservation", "spread_force_mismatch", stats.spread_mismatch);
+  summary.set("coupling", "robin", options.robin);
 }
 
 }  // namespace urosim::solid

@@ -7,6 +7,7 @@
 /// over each window the kicks deliver the stated history's impulse.
 #include <array>
 #include <functional>
+#include <span>
 #include <vector>
 
 #include "common/geometry/ib_points.hpp"
@@ -23,6 +24,14 @@ namespace urosim::solid {
 std::vector<double> point_positions(const geometry::IbPointSet& points,
                                     const std::vector<int>& lumen_nodes,
                                     const std::vector<double>& x);
+
+/// The wall's mass at each IB point (g) for the Robin coupling: 1 / m_p = sum_k w_pk c_k A_k /
+/// a_p over its nodes k, c_k = the node's free fraction of dofs over its lumped mass, A_k the
+/// points' area on the node (sum_p w_pk a_p), a_p the point's: on a uniform free wall the
+/// nodes' masses shared by area; infinite where the wall is held (the plain condition there).
+std::vector<double> point_masses(const geometry::IbPointSet& points,
+                                 const std::vector<int>& lumen_nodes, std::span<const double> mass,
+                                 std::span<const unsigned char> free);
 
 /// Point p's parent quad's normal from its diagonals (corners (r, j), (r + 1, j), (r + 1, j + 1),
 /// (r, j + 1)) in nodal positions x, unnormalised; its sign is the grid's, not the wall's.

@@ -199,6 +199,9 @@ int run(const Args& args, Summary& summary, fs::path& out, const coupler::Partne
 
   SolidSolver solver(model, std::move(effects), dt);
   solver.set_mass_damping(c_mass);
+  if (partner && coupling->robin > 0)
+    participant->set_point_masses(
+        point_masses(points, lumen_nodes, model.mass(), solver.free_dofs()));
 
   // 5. Output: fields (HDF5 + XDMF), the time series (CSV), the ureter's rings and probes.
   std::vector<int> tets;

@@ -40,6 +40,8 @@ class SolidSolver {
   void set_velocities(std::span<const double> v);
 
   double dt() const { return dt_; }
+  /// 1 where a dof is not constrained (3 per node).
+  std::span<const unsigned char> free_dofs() const { return free_; }
   /// Changes the step from the next step on (dynamic relaxation's fictitious time; the adaptive
   /// step of a table wall, TimeStepControl).
   void set_dt(double dt) { dt_ = dt; }

@@ -10,6 +10,8 @@
 #  - the wall shear stress of Poiseuille flow through the tube, and the lumen diagnostics there;
 #  - a wall a tenth of the fluid's density: the explicit scheme's failure is reported as such,
 #    the implicit scheme runs (test 4), and capped at one iteration it is reported as diverged;
+#  - urine's viscosity: the explicit scheme fails, the explicit Robin scheme runs, converges in
+#    the step and agrees with the implicit scheme; at 10 P it is refused (the Robin number);
 #  - fluid on 1, 2 and 4 ranks, the solid on 1 and 2 threads: the same results (test 5);
 #  - SIGKILL of either side: the other exits non-zero within 10 s naming its partner (test 6),
 #    and run's summary says failed.
@@ -156,6 +158,43 @@ if [[ $rc -ne 0 && $rc -ne 124 ]] && grep -q "implicit iterations diverged" "$wo
    [[ $(value "$work/light_capped/summary.yaml" status) == failed ]]; then
   ok "light wall, implicit capped at 1 iteration: fails (exit $rc), reported as diverged"
 else fail "light wall, implicit capped: exit $rc"; tail -5 "$work/lc.log"; fi
+
+# 3b. The Robin condition (coupling.robin, explicit): urine's viscosity, the wall at the fluid's
+# density, 2 ms. The plain explicit scheme fails there (the added mass); the Robin one runs,
+# converges in the step (0.05 and 0.025 ms: measured 0.02% apart, bound 1%) to within 5% of the
+# implicit scheme at 0.05 ms (measured 3.2%: the implicit's own tolerance and step, 2.4% between
+# its 0.1 and 0.05 ms runs). At 10 P (Robin number 0.26) it is refused: the wall would leak.
+urine=(--set fluid.viscosity=0.01P --set time.end=2ms)
+timeout 300 "$root/run" "$scene" --out "$work/urine_plain" "${urine[@]}" \
+  --set "coupling={scheme: explicit, substeps: auto}" >"$work/up.log" 2>&1
+rc=$?
+if [[ $rc -ne 0 && $rc -ne 124 ]] && grep -q "added-mass instability" "$work/up.log"; then
+  ok "urine, explicit: fails (exit $rc), the added-mass instability"
+else fail "urine, explicit: exit $rc"; tail -3 "$work/up.log"; fi
+for dt in 0.05 0.025; do
+  timeout 300 "$root/run" "$scene" --out "$work/robin_$dt" "${urine[@]}" --set time.fluid_dt=${dt}ms \
+    --set "coupling={scheme: explicit, substeps: auto, robin: 1}" >"$work/robin_$dt.log" 2>&1 ||
+    { fail "urine, explicit Robin at $dt ms"; tail -3 "$work/robin_$dt.log"; }
+done
+timeout 300 "$root/run" "$scene" --out "$work/urine_implicit" "${urine[@]}" \
+  --set time.fluid_dt=0.05ms >"$work/ui.log" 2>&1 || { fail "urine, implicit"; tail -3 "$work/ui.log"; }
+if "$py" - "$work/robin_0.05/summary.yaml" "$work/robin_0.025/summary.yaml" \
+   "$work/urine_implicit/summary.yaml" <<'PYEOF'
+import sys, yaml
+mid = [yaml.safe_load(open(f))['results']['outer_radial_displacement_mid'] for f in sys.argv[1:]]
+steps, implicit = abs(mid[0] / mid[1] - 1), abs(mid[1] / mid[2] - 1)
+print('  mid displacement %.5e (0.05 ms) %.5e (0.025 ms), implicit %.5e: %.2f%%, %.2f%%'
+      % (mid[0], mid[1], mid[2], 100 * steps, 100 * implicit))
+sys.exit(0 if steps < 0.01 and implicit < 0.05 else 1)
+PYEOF
+then ok "urine, explicit Robin: converged in the step and within 5% of the implicit scheme"
+else fail "urine, explicit Robin against the implicit scheme"; fi
+timeout 300 "$root/run" "$scene" --out "$work/robin_viscous" \
+  --set "coupling={scheme: explicit, substeps: auto, robin: 1}" >"$work/rv.log" 2>&1
+rc=$?
+if [[ $rc -ne 0 && $rc -ne 124 ]] && grep -q "Robin number 0.26" "$work/rv.log"; then
+  ok "10 P, explicit Robin: refused (exit $rc), the Robin number named"
+else fail "10 P, explicit Robin: exit $rc"; tail -3 "$work/rv.log"; fi
 
 # 4. Ranks (test 5): fluid 1, 2, 4 with the solid on 1 and 2 threads give the same results to
 # 1e-6 relative. The explicit scheme on a wall 20x the fluid's density (stable, and no

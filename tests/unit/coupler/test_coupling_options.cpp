@@ -67,5 +67,15 @@ TEST(CouplingOptions, BadKeysAreNamedWithWhatIsAccepted) {
   EXPECT_NE(error_of("coupling: {substep: 10}").find("did you mean 'substeps'"), std::string::npos);
 }
 
+TEST(CouplingOptions, RobinIsTheExplicitSchemesFactorOnTheWallsMass) {
+  EXPECT_EQ(read("scene: x").robin, 0.0);
+  EXPECT_EQ(read("coupling: {scheme: explicit, robin: 1}").robin, 1.0);
+  EXPECT_EQ(read("coupling: {scheme: explicit, robin: 0.5}").robin, 0.5);
+  EXPECT_EQ(error_of("coupling: {robin: 1}"), "coupling.robin: applies to scheme explicit only");
+  EXPECT_EQ(error_of("coupling: {scheme: explicit, robin: -1}"),
+            "coupling.robin: -1; accepted: 0 (the wall's velocity) or a factor > 0 on the "
+            "wall's mass (Robin)");
+}
+
 }  // namespace
 }  // namespace urosim::coupler
