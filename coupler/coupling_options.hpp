@@ -23,9 +23,9 @@ struct CouplingOptions {
   double relaxation = 0.5;   ///< implicit: the factor of a step with no model (a window's first)
   Acceleration acceleration = Acceleration::kQuasiNewton;  ///< implicit
   int reuse = 0;  ///< implicit, iqn_ils: past windows whose columns stay in the model
-  /// The fluid's condition at the wall, either scheme: 0 the wall's velocity (Dirichlet); r > 0
-  /// Robin: the velocity gives way by dt / (r m) times the force's change, m the wall's mass at
-  /// the point (Fernandez, Mullaert, Vidrascu 2013's explicit Robin-Neumann coefficient at r = 1).
+  /// explicit: the fluid's condition at the wall: 0 the wall's velocity (Dirichlet); r > 0 Robin:
+  /// the velocity gives way by dt / (r m) times the force's change, m the wall's mass at the
+  /// point (Fernandez, Mullaert, Vidrascu 2013's explicit Robin-Neumann coefficient at r = 1).
   double robin = 0;
 };
 

@@ -86,7 +86,7 @@ IbStepResult CoupledWall::step(double dt) {
   if (robin_ && robin_number_ == 0) {
     // The Robin condition holds the wall by its own inertia, m / (a dt) per unit area; where the
     // fluid's viscous impedance mu / h outweighs that, the wall lets the fluid through (the
-    // elastic tube at 10 P, number 0.025: 4.5 times the lumen's volume change leaked).
+    // elastic tube at 10 P, number 0.026: 4.5 times the lumen's volume change leaked).
     double mine = mass_per_area_, all = 0;
     MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_MIN, ns_.decomposition().comm());
     const double h = std::cbrt(ns_.grid().cell_volume()), mu = ns_.properties().viscosity;

@@ -3,13 +3,14 @@
 
 usage: fsi_bench.py --build BUILD [--out DIR] [--windows N] [--implicit-windows N] [--full]
                     [--resolutions thesis,coarse]
-                    [--schemes explicit,implicit] [--variants multi_direct,conjugate_gradient]
+                    [--schemes explicit,implicit,robin] [--variants multi_direct,conjugate_gradient]
                     [--scene configs/ch6_2_healthy.yaml] [--np-fluid N]
 
 1. the coupled step (one window: the solid's substeps and the fluid's step or, implicit, steps)
    of configs/ch6_2_healthy.yaml at each resolution (`thesis`: Domain 4 + Mesh 4, Table 4.3's
    190 s on 24 + 8 processes; `coarse`: the scene's default), for the explicit scheme and the
-   implicit one, and for both of the forcing's inner solves (the loop of direct forcing passes,
+   implicit one and the explicit one under the Robin condition (`robin`: coupling.robin 1, the
+   forcing's CG only), and for both of the forcing's inner solves (the loop of direct forcing passes,
    multi_direct, and hypre's CG on the points' system, conjugate_gradient): seconds per window
    and its parts (the fluid's steps, of them the pressure solves; the solid's substeps; the
    fluid waiting on the solid and the exchange), fluid steps per window, memory, and the wall
@@ -55,9 +56,10 @@ def run_case(build, work, scene, resolution, scheme, variant, windows, np_fluid)
     out = os.path.join(work, tag)
     shutil.rmtree(out, ignore_errors=True)
     dt = fluid_dt(scene, resolution)
-    coupling = ('{scheme: explicit, substeps: auto, extrapolation: 1}' if scheme == 'explicit' else
-                '{scheme: implicit, substeps: auto, tolerance: 1e-3, max_iterations: 50, '
-                'relaxation: 0.1, acceleration: aitken}')
+    coupling = {'explicit': '{scheme: explicit, substeps: auto, extrapolation: 1}',
+                'robin': '{scheme: explicit, substeps: auto, robin: 1}',
+                'implicit': '{scheme: implicit, substeps: auto, tolerance: 1e-3, '
+                            'max_iterations: 50, relaxation: 0.1, acceleration: aitken}'}[scheme]
     sets = ['resolution=' + resolution, 'time.end=%.10g s' % (windows * dt),
             'output.series_every=%.10g s' % dt, 'output.fields_every=1 s',
             'coupling=' + coupling, 'fluid.immersed_boundary.method=' + variant]
@@ -160,7 +162,7 @@ def main():
                     help='the implicit scheme with both forcing solves at the thesis resolution '
                          '(multi_direct there caps at every step: hours)')
     ap.add_argument('--resolutions', default='thesis,coarse')
-    ap.add_argument('--schemes', default='explicit,implicit')
+    ap.add_argument('--schemes', default='explicit,implicit,robin')
     ap.add_argument('--variants', default='multi_direct,conjugate_gradient')
     ap.add_argument('--np-fluid', type=int, default=None, help="the fluid's ranks (the scene's)")
     args = ap.parse_args()
@@ -181,6 +183,8 @@ def main():
                 if (implicit and resolution == 'thesis' and variant == 'multi_direct' and
                         not args.full):
                     continue
+                if scheme == 'robin' and variant != 'conjugate_gradient':
+                    continue  # the Robin condition is the CG's (its operator gains a diagonal)
                 rows.append(run_case(args.build, work, args.scene, resolution, scheme, variant,
                                      args.implicit_windows if implicit else args.windows,
                                      args.np_fluid))

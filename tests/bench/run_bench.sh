@@ -5,7 +5,7 @@
 # Extra arguments after NAME go to the benchmark (solid: --quick, --meshes 0,1, --no-peer, --reps N;
 # ureter: --reps N, --threads 1,2, --passage; fluid: --quick, --reps N, --no-peer, --sizes 64,128,192,
 # --ranks 1,2, --peer-sizes 64,128, --tables 1,2,3,4; ib: --quick, --reps N, --tables 1,2,3,4,5,
-# --domains DIR; fsi: --windows N, --resolutions thesis,coarse, --schemes explicit,implicit,
+# --domains DIR; fsi: --windows N, --resolutions thesis,coarse, --schemes explicit,implicit,robin,
 # --variants multi_direct,conjugate_gradient, --np-fluid N).
 set -euo pipefail
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
