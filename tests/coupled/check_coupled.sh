@@ -162,7 +162,7 @@ else fail "light wall, implicit capped: exit $rc"; tail -5 "$work/lc.log"; fi
 # 3b. The Robin condition (coupling.robin, explicit): urine's viscosity, the wall at the fluid's
 # density, 2 ms. The plain explicit scheme fails there (the added mass); the Robin one runs,
 # converges in the step (0.05 and 0.025 ms: measured 0.02% apart, bound 1%) to within 5% of the
-# implicit scheme at 0.05 ms (measured 3.2%: the implicit's own tolerance and step, 2.4% between
+# implicit scheme at 0.05 ms (measured 3.3%: the implicit's own tolerance and step, 2.4% between
 # its 0.1 and 0.05 ms runs). At 10 P (Robin number 0.26) it is refused: the wall would leak.
 urine=(--set fluid.viscosity=0.01P --set time.end=2ms)
 timeout 300 "$root/run" "$scene" --out "$work/urine_plain" "${urine[@]}" \
