@@ -57,7 +57,7 @@ add_test(NAME coupled_mpmd
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/coupled/check_coupled.sh ${PROJECT_SOURCE_DIR}
                  ${PROJECT_BINARY_DIR} ${MPIEXEC_EXECUTABLE})
 set_tests_properties(coupled_mpmd PROPERTIES LABELS integration TIMEOUT 600 PROCESSORS 2)
-# The coupled demo: a healthy ureter segment's first 20 ms, its outputs, plots and chapter 6 keys.
+# The coupled demo: a healthy ureter segment's first 50 ms, its outputs, plots and chapter 6 keys.
 add_test(NAME coupled_demo
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/coupled/run_demo.sh ${PROJECT_SOURCE_DIR}
                  ${PROJECT_BINARY_DIR})

@@ -8,6 +8,10 @@ def report(checks, summary, width):
         print('%-*s %-24s %s' % (width, name, value, 'ok' if ok else 'FAILED'))
         failed += not ok
     c = summary['coupling']
-    print('iterations a window: mean %.1f, max %d; wall %.0f s'
-          % (c['iterations_mean'], c['iterations_max'], summary['wall_seconds']))
+    if 'iterations_mean' in c:  # implicit
+        print('iterations a window: mean %.1f, max %d; wall %.0f s'
+              % (c['iterations_mean'], c['iterations_max'], summary['wall_seconds']))
+    else:
+        print('explicit: %d fluid steps for %d windows; wall %.0f s'
+              % (c['fluid_steps'], c['windows'], summary['wall_seconds']))
     return 1 if failed else 0
