@@ -17,7 +17,9 @@
 #   rings), the rest of the inlet and outlet faces and the box's sides the ambient 0 Ba.
 # - Urine 1 g/cm3, 0.01 P, initially 0.01 cm/s along the line (6.2); no slip at the wall (the IB).
 # - Coupling: implicit, Aitken's relaxation from 0.1 (IQN-ILS diverges on this wall in the first
-#   window; explicit coupling is unstable: the added mass, README "Explicit or implicit").
+#   window; plain explicit coupling is unstable: the added mass, README "Explicit or implicit";
+#   `--set "coupling={scheme: explicit, robin: 1}"` is stable and about 70x cheaper, README "The
+#   Robin condition": ch6_reflux ran to 0.5 s under it in 42 min).
 # - Resolution: `coarse` (default): cells of 0.02 x 0.02 x 0.04 cm around the lumen (blocks of 8^3
 #   kept where the wall's kernels reach), Mesh 5's section with rings every 0.2 cm, IB points
 #   0.035 cm apart. `--set resolution=thesis`: Domain 4 (64 x 448 x 680 over the thesis's
