@@ -100,21 +100,20 @@ IbStepResult CoupledWall::step(double dt) {
   const IbStepResult r = ib_.step(dt);
   const double rho = ns_.properties().density;
   const auto& pts = ib_.points();
-  const auto f = felt_forces();
-  std::vector<std::array<double, 3>> on_wall(pts.size());
-  for (std::size_t p = 0; p < pts.size(); ++p)
-    for (int d = 0; d < 3; ++d)
-      on_wall[p][d] = -rho * pts[p].volume * f[p][d];
+  // The forcing per unit mass on the fluid (cm/s2) to each point's force on the wall (dyn).
+  const auto on_wall = [&](const std::vector<std::array<double, 3>>& f) {
+    std::vector<std::array<double, 3>> out(pts.size());
+    for (std::size_t p = 0; p < pts.size(); ++p)
+      for (int d = 0; d < 3; ++d)
+        out[p][d] = -rho * pts[p].volume * f[p][d];
+    return out;
+  };
   if (!robin_) {
-    participant_.send_forces(on_wall, ib_.total_force());
+    participant_.send_forces(on_wall(felt_forces()), ib_.total_force());
     return r;
   }
-  const auto& raw = ib_.point_forces();
-  std::vector<std::array<double, 3>> raw_on_wall(pts.size());
-  for (std::size_t p = 0; p < pts.size(); ++p)
-    for (int d = 0; d < 3; ++d)
-      raw_on_wall[p][d] = -rho * pts[p].volume * raw[p][d];
-  participant_.send_forces(on_wall, ib_.total_force(), &raw_on_wall);
+  const auto raw = on_wall(ib_.point_forces());
+  participant_.send_forces(on_wall(felt_forces()), ib_.total_force(), &raw);
   return r;
 }
 
